@@ -1,0 +1,11 @@
+# Dependencies as installed by Debian 12 packages (see scripts/install_deps.sh).
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)           # libeigen3-dev
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt) # coinor-libipopt-dev
+find_package(NLopt REQUIRED CONFIG)                    # libnlopt-cxx-dev
+find_package(urdfdom REQUIRED CONFIG)                  # liburdfdom-dev
+find_package(SuiteSparseLibs REQUIRED)                 # libsuitesparse-dev (cmake/FindSuiteSparseLibs)
+find_package(yaml-cpp REQUIRED CONFIG)                 # libyaml-cpp-dev
+if(NOT TARGET NLopt::nlopt AND TARGET NLopt::nlopt_cxx)
+  add_library(NLopt::nlopt ALIAS NLopt::nlopt_cxx)
+endif()
