@@ -13,6 +13,10 @@ function(pedi_add_gtest name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
 endfunction()
 
+# Heap-allocation counter for the "no allocation in the control loop" tests.
+add_library(pedi_test_alloc STATIC common/alloc_counter.cpp)
+target_include_directories(pedi_test_alloc PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+
 file(GLOB _pedi_test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 list(SORT _pedi_test_dirs)
 foreach(_d ${_pedi_test_dirs})

@@ -9,6 +9,10 @@
 
 namespace pedi {
 
+namespace rbd {
+class RobotModel;
+}
+
 /// One rigid body of the full-order robot at the stance configuration, in base-link coordinates.
 struct BodyInertial {
   std::string name;
@@ -57,6 +61,9 @@ struct TrbParams {
   /// Lumping rule: torso bodies merged rigidly (parallel-axis theorem); wheel bodies' masses
   /// placed at the wheel centre; the wheel's spin inertia about the axle kept.
   static TrbParams fromLumping(const TrbLumpingInput& in);
+  /// The same lumping applied to a full-order model (FK at its zero configuration); implemented
+  /// in the rbd layer (src/rbd/), which builds the TrbLumpingInput from the URDF's links.
+  static TrbParams fromUrdf(const rbd::RobotModel& robot);
 
   /// Throws std::invalid_argument naming the offending field (non-positive mass, non-physical
   /// inertia, non-unit normal, non-finite values).
