@@ -24,8 +24,8 @@ Eigen::Matrix3d skew(const Eigen::Vector3d& v) {
 
 void requireFinitePositive(double v, const char* what) {
   if (!std::isfinite(v) || v <= 0.0)
-    throw std::invalid_argument(std::string("TrbParams: ") + what + " must be finite and > 0, got " +
-                                std::to_string(v));
+    throw std::invalid_argument(std::string("TrbParams: ") + what +
+                                " must be finite and > 0, got " + std::to_string(v));
 }
 
 void requirePhysicalInertia(const Eigen::Matrix3d& I, const std::string& what) {
@@ -54,9 +54,10 @@ TrbLumpingInput TrbParams::tron1LumpingInput() {
   };
   in.torso_bodies.push_back(body("base_Link", 9.585, Eigen::Vector3d::Zero(),
                                  {0.04576, 0.00014, -0.16398},
-                                 inertiaFromTable(0.140110479, 0.000534939, 0.028184116, 0.110641449,
-                                                  -0.000027278, 0.098944542)));
-  in.torso_bodies.push_back(body("limx_imu", 0.010, Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero(),
+                                 inertiaFromTable(0.140110479, 0.000534939, 0.028184116,
+                                                  0.110641449, -0.000027278, 0.098944542)));
+  in.torso_bodies.push_back(body("limx_imu", 0.010, Eigen::Vector3d::Zero(),
+                                 Eigen::Vector3d::Zero(),
                                  inertiaFromTable(1e-6, 0, 0, 1e-6, 0, 1e-6)));
   for (int side = 0; side < 2; ++side) {
     const double m = side == 0 ? 1.0 : -1.0;  // mirror rule: y offsets and xy/yz products flip
@@ -77,10 +78,11 @@ TrbLumpingInput TrbParams::tron1LumpingInput() {
                                          {0.11913, m * 0.01106, -0.20363},
                                          inertiaFromTable(0.0132328, -m * 0.00043546, 0.00693569,
                                                           0.01766137, m * 0.00079087, 0.00501698)));
-    in.wheel_bodies[side].push_back(body((std::string("wheel_") + s + "_Link").c_str(), 1.080, wheel,
-                                         {0.00003, m * 0.00807, -0.00002},
-                                         inertiaFromTable(0.00515512, m * 0.00000001, -0.00000097,
-                                                          0.00974272, -m * 0.00000001, 0.00515400)));
+    in.wheel_bodies[side].push_back(
+        body((std::string("wheel_") + s + "_Link").c_str(), 1.080, wheel,
+             {0.00003, m * 0.00807, -0.00002},
+             inertiaFromTable(0.00515512, m * 0.00000001, -0.00000097, 0.00974272, -m * 0.00000001,
+                              0.00515400)));
     in.wheel_centre_base[side] = wheel;
     in.abad_point_base[side] = abad;
     in.wheel_lateral_offset_m[side] = wheel.y() - abad.y();  // +0.0435 left, -0.0435 right
@@ -92,7 +94,8 @@ TrbLumpingInput TrbParams::tron1LumpingInput() {
 }
 
 TrbParams TrbParams::fromLumping(const TrbLumpingInput& in) {
-  if (in.torso_bodies.empty()) throw std::invalid_argument("TrbParams::fromLumping: no torso bodies");
+  if (in.torso_bodies.empty())
+    throw std::invalid_argument("TrbParams::fromLumping: no torso bodies");
   TrbParams p;
   double m = 0.0;
   Eigen::Vector3d mc = Eigen::Vector3d::Zero();
@@ -114,6 +117,7 @@ TrbParams TrbParams::fromLumping(const TrbLumpingInput& in) {
   for (int i = 0; i < 2; ++i) {
     for (const auto& b : in.wheel_bodies[i]) mw[i] += b.mass_kg;
     p.abad_point_B[i] = in.abad_point_base[i] - com;
+    p.wheel_centre_stance_B[i] = in.wheel_centre_base[i] - com;
     p.wheel_lateral_offset_m[i] = in.wheel_lateral_offset_m[i];
   }
   if (std::abs(mw[0] - mw[1]) > 1e-9 * (mw[0] + mw[1]))

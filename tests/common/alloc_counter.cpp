@@ -20,7 +20,9 @@ std::atomic<std::size_t> g_allocations{0};
 // Under ASan, malloc is the sanitizer's; it offers hooks instead of interposition.
 #include <sanitizer/allocator_interface.h>
 namespace {
-void onMalloc(const volatile void*, size_t) { g_allocations.fetch_add(1, std::memory_order_relaxed); }
+void onMalloc(const volatile void*, size_t) {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+}
 void onFree(const volatile void*) {}
 struct InstallHooks {
   InstallHooks() { __sanitizer_install_malloc_and_free_hooks(onMalloc, onFree); }

@@ -13,34 +13,40 @@ inline constexpr int kTorsoPos = 0;    ///< p_t, torso COM in W [m] (3)
 inline constexpr int kTorsoEuler = 3;  ///< Theta_t = [roll, pitch, yaw], ZYX Euler [rad] (3)
 inline constexpr int wheelPos(int i) { return 6 + 4 * i; }    ///< p_wi, wheel centre in W [m] (3)
 inline constexpr int wheelAngle(int i) { return 9 + 4 * i; }  ///< phi_wi, wheel spin angle [rad]
-inline constexpr int kVel = kNq;  ///< offset of qdot inside x
+inline constexpr int kVel = kNq;                              ///< offset of qdot inside x
 
 // Input offsets.
-inline constexpr int legForce(int i) { return 4 * i; }       ///< f_i: leg force ON THE TORSO, W [N] (3)
-inline constexpr int wheelTorque(int i) { return 3 + 4 * i; }  ///< tau_i: motor torque on wheel about +a_i [Nm]
-inline constexpr int grf(int i) { return 8 + 3 * i; }  ///< lambda_i: contact force on wheel i, W [N] (3)
+inline constexpr int legForce(int i) { return 4 * i; }  ///< f_i: leg force ON THE TORSO, W [N] (3)
+inline constexpr int wheelTorque(int i) {
+  return 3 + 4 * i;
+}  ///< tau_i: motor torque on wheel about +a_i [Nm]
+inline constexpr int grf(int i) {
+  return 8 + 3 * i;
+}  ///< lambda_i: contact force on wheel i, W [N] (3)
 
 }  // namespace pedi::trb
 
 namespace pedi::trbo1d {
 // TRBO-1D: TRB state plus the object coordinate s_o along the slide axis e_o (paper eqs. 21-23).
 inline constexpr int kNq = 15;
-inline constexpr int kNx = 30;  ///< [q_trb(14), s_o, qdot_trb(14), sdot_o]
-inline constexpr int kNu = 15;  ///< [u_trb(14), f_o]
+inline constexpr int kNx = 30;         ///< [q_trb(14), s_o, qdot_trb(14), sdot_o]
+inline constexpr int kNu = 15;         ///< [u_trb(14), f_o]
 inline constexpr int kObjectPos = 14;  ///< s_o [m]
 inline constexpr int kVel = kNq;
 inline constexpr int kObjectFriction = 14;  ///< f_o: ground friction on the object along e_o [N]
 }  // namespace pedi::trbo1d
 
 namespace pedi::sagittal {
-// Sagittal planar TRBO (scooting): torso (x, z, pitch), one lumped wheel body (x, z, phi), object x_o.
+// Sagittal planar TRBO (scooting): torso (x, z, pitch), one lumped wheel body (x, z, phi), object
+// x_o.
 inline constexpr int kNq = 7;
 inline constexpr int kNx = 14;
 inline constexpr int kNu = 6;  ///< [f_x, f_z, tau, lambda_x, lambda_z, f_o]
-inline constexpr int kTorsoX = 0, kTorsoZ = 1, kPitch = 2, kWheelX = 3, kWheelZ = 4, kWheelAngle = 5,
-                     kObjectX = 6;
+inline constexpr int kTorsoX = 0, kTorsoZ = 1, kPitch = 2, kWheelX = 3, kWheelZ = 4,
+                     kWheelAngle = 5, kObjectX = 6;
 inline constexpr int kVel = kNq;
-inline constexpr int kForceX = 0, kForceZ = 1, kTorque = 2, kGrfX = 3, kGrfZ = 4, kObjectFriction = 5;
+inline constexpr int kForceX = 0, kForceZ = 1, kTorque = 2, kGrfX = 3, kGrfZ = 4,
+                     kObjectFriction = 5;
 }  // namespace pedi::sagittal
 
 namespace pedi::frontal {

@@ -17,18 +17,20 @@ class RobotModel;
 struct BodyInertial {
   std::string name;
   double mass_kg = 0.0;
-  Eigen::Vector3d com_base = Eigen::Vector3d::Zero();               ///< COM in base_Link frame [m]
-  Eigen::Matrix3d inertia_com_base = Eigen::Matrix3d::Zero();       ///< about COM, base axes [kg m^2]
+  Eigen::Vector3d com_base = Eigen::Vector3d::Zero();          ///< COM in base_Link frame [m]
+  Eigen::Matrix3d inertia_com_base = Eigen::Matrix3d::Zero();  ///< about COM, base axes [kg m^2]
 };
 
 /// What the lumping rule needs from a full-order robot (filled from FACTS tables or from a URDF).
 struct TrbLumpingInput {
-  std::vector<BodyInertial> torso_bodies;            ///< merged rigidly into the TRB torso
-  std::array<std::vector<BodyInertial>, 2> wheel_bodies;  ///< per leg: merged into the wheel point mass
+  std::vector<BodyInertial> torso_bodies;  ///< merged rigidly into the TRB torso
+  std::array<std::vector<BodyInertial>, 2>
+      wheel_bodies;                                  ///< per leg: merged into the wheel point mass
   std::array<Eigen::Vector3d, 2> wheel_centre_base;  ///< wheel axle centre at stance [m]
   std::array<Eigen::Vector3d, 2> abad_point_base;    ///< a point on the hip-roll axis [m]
-  std::array<double, 2> wheel_lateral_offset_m{};    ///< delta_i: wheel centre offset along the leg axis
-  double wheel_spin_inertia_kgm2 = 0.0;              ///< wheel link about its axle
+  std::array<double, 2>
+      wheel_lateral_offset_m{};          ///< delta_i: wheel centre offset along the leg axis
+  double wheel_spin_inertia_kgm2 = 0.0;  ///< wheel link about its axle
   double wheel_radius_m = 0.0;
 };
 
@@ -45,14 +47,19 @@ struct TrbParams {
   std::array<Eigen::Vector3d, 2> abad_point_B{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   /// delta_i: lateral offset of the wheel centre along the hip/knee/wheel axes (+left) [m].
   std::array<double, 2> wheel_lateral_offset_m{0.0, 0.0};
+  /// Wheel centres at the stance configuration, torso frame, relative to the torso COM [m].
+  std::array<Eigen::Vector3d, 2> wheel_centre_stance_B{Eigen::Vector3d::Zero(),
+                                                       Eigen::Vector3d::Zero()};
   /// Where the torso COM sits in the robot's base_Link frame (maps TRB <-> full-order states).
   Eigen::Vector3d torso_com_in_base = Eigen::Vector3d::Zero();
-  Eigen::Vector3d terrain_normal_W = Eigen::Vector3d::UnitZ();  ///< unit normal of the contact surface
+  Eigen::Vector3d terrain_normal_W =
+      Eigen::Vector3d::UnitZ();  ///< unit normal of the contact surface
 
   // Object (TRBO models).
   double object_mass_kg = 2.0;
-  Eigen::Vector3d object_axis_W = Eigen::Vector3d::UnitY();  ///< TRBO-1D slide axis e_o (unit, horizontal)
-  std::array<bool, 2> wheel_on_object{false, true};          ///< which wheels press on the object
+  Eigen::Vector3d object_axis_W =
+      Eigen::Vector3d::UnitY();                      ///< TRBO-1D slide axis e_o (unit, horizontal)
+  std::array<bool, 2> wheel_on_object{false, true};  ///< which wheels press on the object
 
   /// Tron1 wheel-foot (WF_TRON1A), lumped from the published link table (docs/model.md).
   static TrbParams tron1();

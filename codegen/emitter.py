@@ -1,0 +1,213 @@
+"""Emits plain C++ (raw const double* in/out, column-major, no heap, no Eigen) from tapes."""
+
+import sympy as sp
+from sympy.printing.c import C99CodePrinter
+
+
+class Printer(C99CodePrinter):
+    """C99 printer that writes small integer powers as products (no pow calls)."""
+
+    def _print_Pow(self, expr):
+        b, e = expr.args
+        if e.is_Integer:
+            n = int(e)
+            if n == -1:
+                return f"(1.0/{self.parenthesize(b, 1000)})"
+            if 2 <= abs(n) <= 4:
+                prod = "*".join([self.parenthesize(b, 1000)] * abs(n))
+                return f"({prod})" if n > 0 else f"(1.0/({prod}))"
+        if e == sp.Rational(1, 2):
+            return f"std::sqrt({self._print(b)})"
+        if e == sp.Rational(-1, 2):
+            return f"(1.0/std::sqrt({self._print(b)}))"
+        return super()._print_Pow(expr)
+
+    def _print_Function(self, expr):
+        name = type(expr).__name__
+        if name in ("sin", "cos", "atan2", "sqrt", "tan"):
+            return f"std::{name}({', '.join(self._print(a) for a in expr.args)})"
+        return super()._print_Function(expr)
+
+    def _print_Rational(self, expr):
+        return f"{float(expr.p)}/{float(expr.q)}"
+
+
+PRINTER = Printer()
+
+
+def ccode(e):
+    return PRINTER.doprint(e)
+
+
+def count_ops(stmts):
+    return int(sum(sp.count_ops(e) for _, e in stmts))
+
+
+class FunctionSpec:
+    """One emitted function: named array inputs, stacked outputs, Jacobians wrt chosen inputs."""
+
+    def __init__(self, tape, name, doc, inputs, outputs, out_name, jac_wrt=(), scalar_inputs=()):
+        self.tape, self.name, self.doc = tape, name, doc
+        self.inputs = inputs  # list of (name, symbols)  (symbols only for differentiable ones)
+        self.outputs = outputs  # list of expressions
+        self.out_name = out_name
+        self.jac_wrt = list(jac_wrt)  # names of inputs
+        self.scalar_inputs = list(scalar_inputs)
+
+
+def _reads(stmts, extra_exprs, input_syms):
+    used = set()
+    for _, e in stmts:
+        used |= e.free_symbols
+    for e in extra_exprs:
+        if hasattr(e, "free_symbols"):
+            used |= e.free_symbols
+    lines = []
+    for arr, syms in input_syms:
+        for i, s in enumerate(syms):
+            if s in used:
+                lines.append(f"  const double {s.name} = {arr}[{i}];")
+    return lines
+
+
+def _body(stmts):
+    return [f"  const double {s.name} = {ccode(e)};" for s, e in stmts]
+
+
+def emit_function(spec, P_syms):
+    """Returns (declarations, definitions, info) for F, F_jac and F_jac_nz."""
+    t = spec.tape
+    in_syms = [(n, s) for n, s in spec.inputs] + [("p", P_syms)]
+    sig_in = ", ".join(f"const double* {n}" for n, _ in spec.inputs) + ", const double* p"
+    sizes = {n: len(s) for n, s in spec.inputs}
+    nout = len(spec.outputs)
+
+    outs = [t.let(o) for o in spec.outputs]
+    stmts = t.schedule(outs)
+    decl, defs = [], []
+    ops_primal = count_ops(stmts)
+    doc = [f"/// {line}" for line in spec.doc.strip().splitlines()]
+    size_doc = ", ".join(f"{n}[{sizes[n]}]" for n, _ in spec.inputs)
+    decl += doc + [f"/// Sizes: {size_doc}, p[kNumParams] -> {spec.out_name}[{nout}]. "
+                   f"{ops_primal} scalar operations.",
+                   f"void {spec.name}({sig_in}, double* {spec.out_name});"]
+    body = _reads(stmts, outs, in_syms) + _body(stmts)
+    body += [f"  {spec.out_name}[{i}] = {ccode(o)};" for i, o in enumerate(outs)]
+    defs += [f"void {spec.name}({sig_in}, double* {spec.out_name}) {{"] + body + ["}", ""]
+
+    info = dict(name=spec.name, inputs=[(n, sizes[n]) for n, _ in spec.inputs], nout=nout,
+                out_name=spec.out_name, ops_primal=ops_primal, jac=[])
+    if not spec.jac_wrt:
+        return decl, defs, info
+
+    wrt_syms = []
+    for n in spec.jac_wrt:
+        wrt_syms += dict(spec.inputs)[n]
+    _, jac = t.reverse_jacobian(outs, wrt_syms)
+    # split by input block, column-major ordering of the pattern
+    blocks = []
+    off = 0
+    for n in spec.jac_wrt:
+        m = sizes[n]
+        entries = sorted(((j - off, o, v) for (o, j), v in jac.items() if off <= j < off + m))
+        blocks.append((n, m, [(o, j, v) for j, o, v in entries]))
+        off += m
+    jac_exprs = [v for _, _, ents in blocks for _, _, v in ents]
+    stmts_j = t.schedule(outs + [v for v in jac_exprs if getattr(v, "is_Symbol", False)])
+    ops_jac = count_ops(stmts_j)
+    jac_args = ", ".join(f"double* {spec.out_name}_{n}" for n, _, _ in blocks)
+    nz_args = ", ".join(f"double* {spec.out_name}_{n}_nz" for n, _, _ in blocks)
+
+    for n, m, ents in blocks:
+        rows = ", ".join(str(o) for o, _, _ in ents) or "0"
+        cols = ", ".join(str(j) for _, j, _ in ents) or "0"
+        decl += [f"/// Sparsity of d{spec.out_name}/d{n} ({nout}x{m}, column-major order): "
+                 f"{len(ents)} non-zeros.",
+                 f"inline constexpr int {spec.name}_{n}_nnz = {len(ents)};",
+                 f"inline constexpr int {spec.name}_{n}_rows[] = {{{rows}}};",
+                 f"inline constexpr int {spec.name}_{n}_cols[] = {{{cols}}};"]
+    decl += [f"/// {spec.name} with its exact Jacobians, dense column-major "
+             + ", ".join(f"{spec.out_name}_{n}[{nout}x{m}]" for n, m, _ in blocks)
+             + f". {ops_jac} scalar operations.",
+             f"void {spec.name}_jac({sig_in}, double* {spec.out_name}, {jac_args});",
+             f"/// {spec.name} with the Jacobians' non-zeros only, in the order of the sparsity "
+             "arrays above.",
+             f"void {spec.name}_jac_nz({sig_in}, double* {spec.out_name}, {nz_args});"]
+    body = _reads(stmts_j, outs + jac_exprs, in_syms) + _body(stmts_j)
+    body += [f"  {spec.out_name}[{i}] = {ccode(o)};" for i, o in enumerate(outs)]
+    nz_body = list(body)
+    for n, m, ents in blocks:
+        nz_body += [f"  {spec.out_name}_{n}_nz[{k}] = {ccode(v)};" for k, (_, _, v) in
+                    enumerate(ents)]
+        body += [f"  std::memset({spec.out_name}_{n}, 0, sizeof(double) * {nout * m});"]
+        body += [f"  {spec.out_name}_{n}[{j * nout + o}] = {ccode(v)};" for o, j, v in ents]
+    defs += [f"void {spec.name}_jac({sig_in}, double* {spec.out_name}, {jac_args}) {{"] + body + [
+        "}", ""]
+    defs += [f"void {spec.name}_jac_nz({sig_in}, double* {spec.out_name}, {nz_args}) {{"] + \
+        nz_body + ["}", ""]
+    info["ops_jac"] = ops_jac
+    info["jac"] = [(n, m, len(ents)) for n, m, ents in blocks]
+    return decl, defs, info
+
+
+def emit_step(model_name, qdd_info, nq, nu):
+    """Semi-implicit Euler (eq. 16): v+ = v + dt f(x,u); q+ = q + dt v+; and its Jacobians
+    composed from the sparse Jacobian of f, so A and B cost O(nnz(f_x) + nnz(f_u))."""
+    nx = 2 * nq
+    f = qdd_info["name"]
+    decl = [
+        f"/// Semi-implicit Euler step of {model_name} (paper eq. 16): qdot+ = qdot + dt*qdd(x,u),",
+        "/// q+ = q + dt*qdot+. Sizes: "
+        f"x[{nx}], u[{nu}], p[kNumParams], dt [s] -> x_next[{nx}].",
+        f"void {model_name}_step(const double* x, const double* u, const double* p, double dt, "
+        "double* x_next);",
+        f"/// The step with its exact Jacobians A = dx_next/dx [{nx}x{nx}] and B = dx_next/du "
+        f"[{nx}x{nu}], dense column-major.",
+        f"void {model_name}_step_jac(const double* x, const double* u, const double* p, double dt, "
+        "double* x_next, double* A, double* B);",
+    ]
+    defs = [
+        f"void {model_name}_step(const double* x, const double* u, const double* p, double dt, "
+        "double* x_next) {",
+        f"  double qdd[{nq}];",
+        f"  {f}(x, u, p, qdd);",
+        f"  for (int i = 0; i < {nq}; ++i) {{",
+        f"    const double v = x[{nq} + i] + dt * qdd[i];",
+        f"    x_next[{nq} + i] = v;",
+        "    x_next[i] = x[i] + dt * v;",
+        "  }",
+        "}",
+        "",
+        f"void {model_name}_step_jac(const double* x, const double* u, const double* p, double dt, "
+        "double* x_next, double* A, double* B) {",
+        f"  double qdd[{nq}];",
+        f"  double fx[{max(qdd_info['jac'][0][2], 1)}];",
+        f"  double fu[{max(qdd_info['jac'][1][2], 1)}];",
+        f"  {f}_jac_nz(x, u, p, qdd, fx, fu);",
+        f"  for (int i = 0; i < {nq}; ++i) {{",
+        f"    const double v = x[{nq} + i] + dt * qdd[i];",
+        f"    x_next[{nq} + i] = v;",
+        "    x_next[i] = x[i] + dt * v;",
+        "  }",
+        f"  std::memset(A, 0, sizeof(double) * {nx * nx});",
+        f"  std::memset(B, 0, sizeof(double) * {nx * nu});",
+        "  const double dt2 = dt * dt;",
+        f"  for (int i = 0; i < {nq}; ++i) {{",
+        f"    A[i * {nx} + i] = 1.0;                      // dq+/dq",
+        f"    A[({nq} + i) * {nx} + i] = dt;              // dq+/dv",
+        f"    A[({nq} + i) * {nx} + {nq} + i] = 1.0;      // dv+/dv",
+        "  }",
+        f"  for (int k = 0; k < {f}_x_nnz; ++k) {{",
+        f"    const int r = {f}_x_rows[k], c = {f}_x_cols[k];",
+        f"    A[c * {nx} + r] += dt2 * fx[k];",
+        f"    A[c * {nx} + {nq} + r] += dt * fx[k];",
+        "  }",
+        f"  for (int k = 0; k < {f}_u_nnz; ++k) {{",
+        f"    const int r = {f}_u_rows[k], c = {f}_u_cols[k];",
+        f"    B[c * {nx} + r] = dt2 * fu[k];",
+        f"    B[c * {nx} + {nq} + r] = dt * fu[k];",
+        "  }",
+        "}",
+        "",
+    ]
+    return decl, defs
