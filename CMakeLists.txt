@@ -54,6 +54,9 @@ target_include_directories(pedipulation PUBLIC
 target_link_libraries(pedipulation
   PUBLIC Eigen3::Eigen
   PRIVATE PkgConfig::IPOPT NLopt::nlopt urdfdom::urdfdom_model SuiteSparse::cholmod yaml-cpp)
+# Generated straight-line code: no errno from sqrt (its inputs are positive by construction).
+file(GLOB PEDI_GENERATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/generated/*.cpp)
+set_source_files_properties(${PEDI_GENERATED_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_compile_definitions(pedipulation PRIVATE PEDI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(PEDI_BUILD_SIM)

@@ -147,6 +147,7 @@ def emit_function(spec, P_syms):
         nz_body + ["}", ""]
     info["ops_jac"] = ops_jac
     info["jac"] = [(n, m, len(ents)) for n, m, ents in blocks]
+    info["pattern"] = {n: [(o, j) for o, j, _ in ents] for n, m, ents in blocks}
     return decl, defs, info
 
 
@@ -192,22 +193,32 @@ def emit_step(model_name, qdd_info, nq, nu):
         f"  std::memset(A, 0, sizeof(double) * {nx * nx});",
         f"  std::memset(B, 0, sizeof(double) * {nx * nu});",
         "  const double dt2 = dt * dt;",
-        f"  for (int i = 0; i < {nq}; ++i) {{",
-        f"    A[i * {nx} + i] = 1.0;                      // dq+/dq",
-        f"    A[({nq} + i) * {nx} + i] = dt;              // dq+/dv",
-        f"    A[({nq} + i) * {nx} + {nq} + i] = 1.0;      // dv+/dv",
-        "  }",
-        f"  for (int k = 0; k < {f}_x_nnz; ++k) {{",
-        f"    const int r = {f}_x_rows[k], c = {f}_x_cols[k];",
-        f"    A[c * {nx} + r] += dt2 * fx[k];",
-        f"    A[c * {nx} + {nq} + r] += dt * fx[k];",
-        "  }",
-        f"  for (int k = 0; k < {f}_u_nnz; ++k) {{",
-        f"    const int r = {f}_u_rows[k], c = {f}_u_cols[k];",
-        f"    B[c * {nx} + r] = dt2 * fu[k];",
-        f"    B[c * {nx} + {nq} + r] = dt * fu[k];",
-        "  }",
-        "}",
-        "",
     ]
+    # Straight-line composition over the known sparsity pattern (no index arrays at run time).
+    fx_at = {rc: k for k, rc in enumerate(qdd_info["pattern"]["x"])}
+    for i in range(nq):
+        defs.append(f"  A[{i * nx + i}] = 1.0;")
+        defs.append(f"  A[{(nq + i) * nx + nq + i}] = 1.0;")
+    for j in range(nx):
+        for i in range(nq):
+            k = fx_at.get((i, j))
+            ident_q = 1.0 if j == i else 0.0          # dq+/dq
+            dt_q = j == nq + i                         # dq+/dv = dt I
+            if k is None and not dt_q:
+                continue
+            terms_q = []
+            if dt_q:
+                terms_q.append("dt")
+            if k is not None:
+                terms_q.append(f"dt2 * fx[{k}]")
+            if ident_q:
+                terms_q.insert(0, "1.0")
+            defs.append(f"  A[{j * nx + i}] = {' + '.join(terms_q)};")
+            if k is not None:
+                ident_v = " + 1.0" if j == nq + i else ""
+                defs.append(f"  A[{j * nx + nq + i}] = dt * fx[{k}]{ident_v};")
+    for k, (i, j) in enumerate(qdd_info["pattern"]["u"]):
+        defs.append(f"  B[{j * nx + i}] = dt2 * fu[{k}];")
+        defs.append(f"  B[{j * nx + nq + i}] = dt * fu[{k}];")
+    defs += ["}", ""]
     return decl, defs

@@ -268,21 +268,80 @@ void frontal_step_jac(const double* x, const double* u, const double* p, double 
   std::memset(A, 0, sizeof(double) * 256);
   std::memset(B, 0, sizeof(double) * 144);
   const double dt2 = dt * dt;
-  for (int i = 0; i < 8; ++i) {
-    A[i * 16 + i] = 1.0;                      // dq+/dq
-    A[(8 + i) * 16 + i] = dt;              // dq+/dv
-    A[(8 + i) * 16 + 8 + i] = 1.0;      // dv+/dv
-  }
-  for (int k = 0; k < frontal_qdd_x_nnz; ++k) {
-    const int r = frontal_qdd_x_rows[k], c = frontal_qdd_x_cols[k];
-    A[c * 16 + r] += dt2 * fx[k];
-    A[c * 16 + 8 + r] += dt * fx[k];
-  }
-  for (int k = 0; k < frontal_qdd_u_nnz; ++k) {
-    const int r = frontal_qdd_u_rows[k], c = frontal_qdd_u_cols[k];
-    B[c * 16 + r] = dt2 * fu[k];
-    B[c * 16 + 8 + r] = dt * fu[k];
-  }
+  A[0] = 1.0;
+  A[136] = 1.0;
+  A[17] = 1.0;
+  A[153] = 1.0;
+  A[34] = 1.0;
+  A[170] = 1.0;
+  A[51] = 1.0;
+  A[187] = 1.0;
+  A[68] = 1.0;
+  A[204] = 1.0;
+  A[85] = 1.0;
+  A[221] = 1.0;
+  A[102] = 1.0;
+  A[238] = 1.0;
+  A[119] = 1.0;
+  A[255] = 1.0;
+  A[2] = dt2 * fx[0];
+  A[10] = dt * fx[0];
+  A[18] = dt2 * fx[1];
+  A[26] = dt * fx[1];
+  A[50] = dt2 * fx[2];
+  A[58] = dt * fx[2];
+  A[66] = dt2 * fx[3];
+  A[74] = dt * fx[3];
+  A[82] = dt2 * fx[4];
+  A[90] = dt * fx[4];
+  A[98] = dt2 * fx[5];
+  A[106] = dt * fx[5];
+  A[128] = dt;
+  A[145] = dt;
+  A[162] = dt;
+  A[179] = dt;
+  A[196] = dt;
+  A[213] = dt;
+  A[230] = dt;
+  A[247] = dt;
+  B[0] = dt2 * fu[0];
+  B[8] = dt * fu[0];
+  B[2] = dt2 * fu[1];
+  B[10] = dt * fu[1];
+  B[3] = dt2 * fu[2];
+  B[11] = dt * fu[2];
+  B[17] = dt2 * fu[3];
+  B[25] = dt * fu[3];
+  B[18] = dt2 * fu[4];
+  B[26] = dt * fu[4];
+  B[20] = dt2 * fu[5];
+  B[28] = dt * fu[5];
+  B[32] = dt2 * fu[6];
+  B[40] = dt * fu[6];
+  B[34] = dt2 * fu[7];
+  B[42] = dt * fu[7];
+  B[37] = dt2 * fu[8];
+  B[45] = dt * fu[8];
+  B[49] = dt2 * fu[9];
+  B[57] = dt * fu[9];
+  B[50] = dt2 * fu[10];
+  B[58] = dt * fu[10];
+  B[54] = dt2 * fu[11];
+  B[62] = dt * fu[11];
+  B[67] = dt2 * fu[12];
+  B[75] = dt * fu[12];
+  B[71] = dt2 * fu[13];
+  B[79] = dt * fu[13];
+  B[84] = dt2 * fu[14];
+  B[92] = dt * fu[14];
+  B[101] = dt2 * fu[15];
+  B[109] = dt * fu[15];
+  B[103] = dt2 * fu[16];
+  B[111] = dt * fu[16];
+  B[118] = dt2 * fu[17];
+  B[126] = dt * fu[17];
+  B[135] = dt2 * fu[18];
+  B[143] = dt * fu[18];
 }
 
 }  // namespace pedi::generated

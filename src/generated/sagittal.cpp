@@ -205,21 +205,61 @@ void sagittal_step_jac(const double* x, const double* u, const double* p, double
   std::memset(A, 0, sizeof(double) * 196);
   std::memset(B, 0, sizeof(double) * 84);
   const double dt2 = dt * dt;
-  for (int i = 0; i < 7; ++i) {
-    A[i * 14 + i] = 1.0;                      // dq+/dq
-    A[(7 + i) * 14 + i] = dt;              // dq+/dv
-    A[(7 + i) * 14 + 7 + i] = 1.0;      // dv+/dv
-  }
-  for (int k = 0; k < sagittal_qdd_x_nnz; ++k) {
-    const int r = sagittal_qdd_x_rows[k], c = sagittal_qdd_x_cols[k];
-    A[c * 14 + r] += dt2 * fx[k];
-    A[c * 14 + 7 + r] += dt * fx[k];
-  }
-  for (int k = 0; k < sagittal_qdd_u_nnz; ++k) {
-    const int r = sagittal_qdd_u_rows[k], c = sagittal_qdd_u_cols[k];
-    B[c * 14 + r] = dt2 * fu[k];
-    B[c * 14 + 7 + r] = dt * fu[k];
-  }
+  A[0] = 1.0;
+  A[105] = 1.0;
+  A[15] = 1.0;
+  A[120] = 1.0;
+  A[30] = 1.0;
+  A[135] = 1.0;
+  A[45] = 1.0;
+  A[150] = 1.0;
+  A[60] = 1.0;
+  A[165] = 1.0;
+  A[75] = 1.0;
+  A[180] = 1.0;
+  A[90] = 1.0;
+  A[195] = 1.0;
+  A[2] = dt2 * fx[0];
+  A[9] = dt * fx[0];
+  A[16] = dt2 * fx[1];
+  A[23] = dt * fx[1];
+  A[44] = dt2 * fx[2];
+  A[51] = dt * fx[2];
+  A[58] = dt2 * fx[3];
+  A[65] = dt * fx[3];
+  A[98] = dt;
+  A[113] = dt;
+  A[128] = dt;
+  A[143] = dt;
+  A[158] = dt;
+  A[173] = dt;
+  A[188] = dt;
+  B[0] = dt2 * fu[0];
+  B[7] = dt * fu[0];
+  B[2] = dt2 * fu[1];
+  B[9] = dt * fu[1];
+  B[3] = dt2 * fu[2];
+  B[10] = dt * fu[2];
+  B[15] = dt2 * fu[3];
+  B[22] = dt * fu[3];
+  B[16] = dt2 * fu[4];
+  B[23] = dt * fu[4];
+  B[18] = dt2 * fu[5];
+  B[25] = dt * fu[5];
+  B[30] = dt2 * fu[6];
+  B[37] = dt * fu[6];
+  B[33] = dt2 * fu[7];
+  B[40] = dt * fu[7];
+  B[45] = dt2 * fu[8];
+  B[52] = dt * fu[8];
+  B[47] = dt2 * fu[9];
+  B[54] = dt * fu[9];
+  B[48] = dt2 * fu[10];
+  B[55] = dt * fu[10];
+  B[60] = dt2 * fu[11];
+  B[67] = dt * fu[11];
+  B[76] = dt2 * fu[12];
+  B[83] = dt * fu[12];
 }
 
 }  // namespace pedi::generated
