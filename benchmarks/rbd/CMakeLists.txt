@@ -1,0 +1,1 @@
+pedi_add_benchmark(bench_rbd SOURCES bench_rbd.cpp)

@@ -1,0 +1,18 @@
+<!-- Tron1 on flat ground (pedipulation). Friction per contact pair (paper Table I):
+     wheel/ground 0.8. Change it from code through mjModel::pair_friction of the named pairs. -->
+<mujoco model="tron1_flat">
+  <include file="tron1.xml"/>
+  <visual>
+    <headlight ambient="0.4 0.4 0.4" diffuse="0.6 0.6 0.6"/>
+  </visual>
+  <worldbody>
+    <light name="sun" pos="0 0 4" dir="0 0 -1" directional="true"/>
+    <geom name="floor" type="plane" class="env" size="20 20 0.1" rgba="0.6 0.65 0.7 1"/>
+  </worldbody>
+  <contact>
+    <pair name="wheel_L_ground" geom1="wheel_L_collision" geom2="floor" condim="3"
+          friction="0.8 0.8 0.005 0.0001 0.0001"/>
+    <pair name="wheel_R_ground" geom1="wheel_R_collision" geom2="floor" condim="3"
+          friction="0.8 0.8 0.005 0.0001 0.0001"/>
+  </contact>
+</mujoco>
