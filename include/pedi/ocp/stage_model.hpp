@@ -1,0 +1,75 @@
+#pragma once
+// The user's side of a stage-wise optimal control problem: dynamics, equality and inequality
+// constraints of each stage, with their Jacobians, written into buffers the solver owns.
+//
+// A stage model serves all stages of one horizon; the stage index k is passed to every call, so
+// one object can implement a mode schedule (e.g. the NMPC maps the contact mode of stage k to
+// the constraint set it returns for k). Stages are k = 0..N-1 (state and input) and the terminal
+// stage k = N (state only: there `u` has size 0 and every `*u` Jacobian has 0 columns).
+//
+// Every call writes into pre-sized buffers and must not allocate when used from a real-time loop.
+// Return false when the evaluation failed (e.g. NaN); the solver then treats the point as invalid
+// (a line-search trial is rejected; at the initial point solve() returns NumericalFailure).
+#include <Eigen/Core>
+
+namespace pedi::ocp {
+
+using ConstVecRef = Eigen::Ref<const Eigen::VectorXd>;
+using VecRef = Eigen::Ref<Eigen::VectorXd>;
+using MatRef = Eigen::Ref<Eigen::MatrixXd>;
+using BoolMatrix = Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>;
+
+class StageModel {
+ public:
+  StageModel(int nx, int nu) : nx_(nx), nu_(nu) {}
+  virtual ~StageModel() = default;
+
+  int nx() const { return nx_; }  ///< state size (all stages)
+  int nu() const { return nu_; }  ///< input size (stages 0..N-1)
+
+  /// x_next = F_k(x, u), k = 0..N-1. When `jac`, also A = dF/dx (nx x nx) and B = dF/du
+  /// (nx x nu); otherwise A and B must be left alone. Buffers are NOT cleared by the caller.
+  virtual bool dynamics(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef x_next, MatRef A,
+                        MatRef B, bool jac) = 0;
+
+  /// Largest number of equalities stage k will ever have (sizes the solver's memory).
+  virtual int maxEqualities(int k) const {
+    (void)k;
+    return 0;
+  }
+  /// Equalities stage k has in the next solve (0 <= n <= maxEqualities(k)); may change between
+  /// solves without reallocation.
+  virtual int numEqualities(int k) const { return maxEqualities(k); }
+  /// c_k(x, u) = 0 with Cx = dc/dx (n x nx), Cu = dc/du (n x nu), n = numEqualities(k).
+  virtual bool equalities(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef c, MatRef Cx,
+                          MatRef Cu, bool jac) {
+    (void)k, (void)x, (void)u, (void)c, (void)Cx, (void)Cu, (void)jac;
+    return true;
+  }
+
+  virtual int maxInequalities(int k) const {
+    (void)k;
+    return 0;
+  }
+  virtual int numInequalities(int k) const { return maxInequalities(k); }
+  /// g_k(x, u) <= 0 with Gx = dg/dx (n x nx), Gu = dg/du (n x nu), n = numInequalities(k).
+  virtual bool inequalities(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef g, MatRef Gx,
+                            MatRef Gu, bool jac) {
+    (void)k, (void)x, (void)u, (void)g, (void)Gx, (void)Gu, (void)jac;
+    return true;
+  }
+
+  /// Optional structural sparsity of A and B (true = may be nonzero); the default is dense.
+  /// Only the sparse (Ipopt) back end uses it. Must not depend on the evaluation point.
+  virtual void dynamicsSparsity(int k, Eigen::Ref<BoolMatrix> A, Eigen::Ref<BoolMatrix> B) const {
+    (void)k;
+    A.setConstant(true);
+    B.setConstant(true);
+  }
+
+ private:
+  int nx_;
+  int nu_;
+};
+
+}  // namespace pedi::ocp

@@ -1,0 +1,66 @@
+#pragma once
+// The interface every OCP solver back end implements (the structure-exploiting Riccati IPM and
+// the Ipopt reference), and a factory that selects one by configuration.
+#include <Eigen/Core>
+#include <memory>
+
+#include "pedi/ocp/ocp_problem.hpp"
+
+namespace pedi::ocp {
+
+enum class SolverStatus {
+  Solved,              ///< converged to the tolerances
+  MaxIterations,       ///< iteration limit hit; solution() holds the best iterate
+  TimeLimit,           ///< wall-clock limit hit; solution() holds the best iterate
+  LocalInfeasibility,  ///< constraints could not be satisfied (locally infeasible problem)
+  NumericalFailure,    ///< evaluation failure / factorisation breakdown / line search failure
+  InvalidInput         ///< wrong sizes, NaN/Inf data, inconsistent bounds (nothing was changed)
+};
+const char* toString(SolverStatus s);
+
+struct SolverStats {
+  int iterations = 0;
+  double primal_residual = 0.0;  ///< max-norm of all equality residuals and inequality violation
+  double dual_residual = 0.0;    ///< max-norm of the Lagrangian gradient
+  double complementarity = 0.0;  ///< max_i s_i z_i
+  double objective = 0.0;
+  double solve_time_s = 0.0;
+  double barrier = 0.0;     ///< final barrier parameter (interior-point back ends)
+  int regularisations = 0;  ///< inertia corrections done (Riccati IPM)
+};
+
+enum class SolverBackend { RiccatiIpm, Ipopt };
+
+/// Options shared by the back ends (each back end has its own extra options too).
+struct CommonSolverOptions {
+  int max_iterations = 100;
+  double time_limit_s = 1e9;   ///< wall clock
+  double tol = 1e-8;           ///< on primal, dual (scaled) and complementarity residuals
+  double mu_init = 1e-1;       ///< initial barrier parameter for a cold start
+  double mu_init_warm = 1e-3;  ///< initial barrier parameter when warm-started
+};
+
+class OcpSolver {
+ public:
+  virtual ~OcpSolver() = default;
+  /// Solves from the current initial guess (warm if setInitialGuess/shift/a previous solve
+  /// provided one, else cold). Uses problem().x0. Never throws.
+  virtual SolverStatus solve() = 0;
+  /// Cold start on the next solve: x_k = x0, u_k = u_ref_k, multipliers reset.
+  virtual void reset() = 0;
+  /// Primal (and, where sizes match, dual) warm start from a trajectory.
+  virtual void setInitialGuess(const OcpSolution& guess) = 0;
+  /// Shifts the stored primal-dual solution one stage forward (last stage repeated), for MPC.
+  virtual void shift() = 0;
+  virtual const OcpSolution& solution() const = 0;
+  virtual const SolverStats& stats() const = 0;
+  virtual SolverStatus status() const = 0;
+  virtual OcpProblem& problem() = 0;
+  virtual const char* name() const = 0;
+};
+
+/// Creates a back end for `problem` (which must outlive the solver).
+std::unique_ptr<OcpSolver> makeOcpSolver(SolverBackend backend, OcpProblem& problem,
+                                         const CommonSolverOptions& options = {});
+
+}  // namespace pedi::ocp

@@ -1,0 +1,84 @@
+#pragma once
+// The structure-exploiting OCP solver: Ipopt's primal-dual interior-point algorithm (slacks,
+// fraction-to-boundary, monotone barrier update, filter line search, inertia correction) with
+// its Newton steps from a generalized Riccati recursion (as in Fatrop) that eliminates the stage
+// equality constraints inside the recursion. Gauss-Newton Hessian: the Hessian of the quadratic
+// cost (the constraint curvature is dropped). Cost per iteration is linear in N.
+//
+// All memory is allocated in the constructor; solve(), prepare(), feedback() and shift() do not
+// allocate and never throw. See docs/ocp_solver.md.
+#include <Eigen/Core>
+#include <memory>
+#include <vector>
+
+#include "pedi/ocp/ocp_problem.hpp"
+#include "pedi/solvers/ocp_solver.hpp"
+
+namespace pedi::ocp {
+
+struct RiccatiIpmOptions : CommonSolverOptions {
+  double mu_min = 1e-11;          ///< smallest barrier parameter
+  double kappa_mu = 0.2;          ///< monotone barrier decrease factor
+  double theta_mu = 1.5;          ///< superlinear barrier decrease exponent
+  double kappa_eps = 10.0;        ///< barrier subproblem tolerance factor
+  double tau_min = 0.99;          ///< fraction-to-boundary
+  double slack_push = 1e-2;       ///< cold start: s >= slack_push * max(1, |g|)
+  double slack_push_warm = 1e-4;  ///< warm start push
+  double mu_rti = 1e-3;           ///< barrier parameter of the real-time iteration
+  double bound_relax =
+      1e-8;                  ///< inequalities relaxed to g <= bound_relax*max(1,|bound|) (as Ipopt)
+  double pivot_tol = 1e-10;  ///< rank decision in the constraint elimination (relative)
+  int max_line_search_failures = 4;  ///< consecutive failures before giving up
+  int print_level = 0;               ///< > 0: one line per iteration on stdout (not real-time)
+};
+
+/// One stage of the Newton system solved by the recursion (exported for tests / diagnostics).
+struct NewtonSystemDump {
+  std::vector<Eigen::MatrixXd> H;  ///< condensed Hessian, [u; x] order, (nu+nx)^2 (nx^2 at N)
+  std::vector<Eigen::VectorXd> h;  ///< condensed gradient
+  std::vector<Eigen::MatrixXd> A, B;
+  std::vector<Eigen::VectorXd> b;  ///< dx_{k+1} = A dx_k + B du_k + b_k
+  std::vector<Eigen::MatrixXd> Cx, Cu;
+  std::vector<Eigen::VectorXd> c;                ///< Cx dx + Cu du + c = 0 (active rows)
+  Eigen::VectorXd dx0;                           ///< dx_0 = x0 - x_0
+  std::vector<Eigen::VectorXd> dx, du, lam, mu;  ///< the recursion's solution (new multipliers)
+};
+
+class RiccatiIpmSolver final : public OcpSolver {
+ public:
+  using Options = RiccatiIpmOptions;
+  RiccatiIpmSolver(OcpProblem& problem, const Options& options = {});
+  ~RiccatiIpmSolver() override;
+  RiccatiIpmSolver(const RiccatiIpmSolver&) = delete;
+  RiccatiIpmSolver& operator=(const RiccatiIpmSolver&) = delete;
+
+  SolverStatus solve() override;
+  void reset() override;
+  void setInitialGuess(const OcpSolution& guess) override;
+  void shift() override;
+  const OcpSolution& solution() const override;
+  const SolverStats& stats() const override;
+  SolverStatus status() const override;
+  OcpProblem& problem() override;
+  const char* name() const override { return "riccati_ipm"; }
+
+  Options& options();
+
+  /// Real-time iteration, part 1: linearise the problem at the current guess (after shift()),
+  /// build the barrier-condensed Newton system with mu = options().mu_rti and run the backward
+  /// Riccati recursion. Everything that does not depend on the measured state.
+  SolverStatus prepare();
+  /// Real-time iteration, part 2: one Newton step given the measured state x0 (forward pass and
+  /// update only). Requires a successful prepare(). solution().u[0] is the input to apply.
+  SolverStatus feedback(const Eigen::Ref<const Eigen::VectorXd>& x0);
+
+  /// Test/diagnostic hook: linearises at the current guess with barrier parameter mu, runs the
+  /// recursion and copies the Newton system and its solution out (allocates; not real-time).
+  bool debugNewtonStep(double mu, NewtonSystemDump& out);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pedi::ocp

@@ -1,0 +1,1173 @@
+// Riccati-based primal-dual interior-point OCP solver. See docs/ocp_solver.md for the math.
+#include "pedi/solvers/riccati_ipm_solver.hpp"
+
+#include <Eigen/Cholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <utility>
+
+namespace pedi::ocp {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+using Clock = std::chrono::steady_clock;
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+
+double seconds(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double>(b - a).count();
+}
+}  // namespace
+
+struct RiccatiIpmSolver::Impl {
+  // One stage of the primal-dual iterate.
+  struct Vars {
+    VectorXd x, u, lam, mu, s, z;
+  };
+  // Function (and Jacobian) values at one stage.
+  struct Eval {
+    VectorXd f;      // F_k(x, u)
+    MatrixXd BA;     // [B A]
+    VectorXd c;      // equalities (nc active rows)
+    MatrixXd C;      // [Cu Cx]
+    VectorXd g;      // general inequalities (ng active rows)
+    MatrixXd G;      // [Gu Gx]
+    VectorXd gradf;  // cost gradient [r; q] (only with jac)
+    double cost = 0.0;
+  };
+  // Riccati workspace of one stage.
+  struct Work {
+    int nu = 0, nv = 0, nc_max = 0, ng_max = 0, ni_max = 0, m_max = 0;
+    // per-solve sizes
+    int nc = 0, ng = 0, nb = 0;
+    std::vector<int> bidx;     // bound rows: index into w = [u; x]
+    std::vector<double> bsgn;  // +1: w - v <= 0 (upper), -1: v - w <= 0 (lower)
+    std::vector<double> bval;
+    MatrixXd Hcost;  // constant cost Hessian [u; x] order
+    VectorXd wref;   // [u_ref; x_ref]
+    VectorXd lin;    // [r; q]
+    VectorXd dwr;    // scratch nv
+    // Newton system
+    MatrixXd H;              // condensed Hessian (nv x nv)
+    VectorXd h;              // condensed gradient
+    VectorXd b;              // dynamics defect
+    VectorXd sig, coef, rg;  // per inequality row
+    MatrixXd Gs;             // sqrt(sig) G (ng_max x nv)
+    VectorXd tx;             // nx scratch
+    MatrixXd PBA;            // nx x nv
+    MatrixXd Ha;             // augmented [H h; h' 0] (nv+1)^2 in original order
+    MatrixXd Hp;             // permuted Ha
+    MatrixXd E;              // constraint rows m_max x (nv+1)
+    MatrixXd L;              // row operations m_max x m_max
+    std::vector<int> perm;   // permuted u position -> original u index
+    int rho = 0, m = 0, mk = 0, m_next = 0;
+    double inconsistency = 0.0;
+    MatrixXd W;   // nu x (nv+1): u1 = W [u2; x; 1]
+    MatrixXd Y;   // nu x (nv+1)
+    MatrixXd Hr;  // reduced (nv+1)^2
+    MatrixXd K;   // nu x (nx+1): u2 = K [x; 1]
+    MatrixXd P;
+    VectorXd p;
+    MatrixXd Gp;  // nx x nx (mk rows)
+    VectorXd gp;
+    // step
+    VectorXd dx, du, lamN, muN, ds, dz, up, eta, etat, gv, nuv;
+  };
+
+  OcpProblem& prob;
+  Options opt;
+  int N, nx, nu;
+  std::vector<Vars> cur, trial, best;
+  std::vector<Eval> ev, evt;
+  std::vector<Work> wk;
+  VectorXd empty_u;
+  OcpSolution sol;
+  SolverStats st;
+  SolverStatus status = SolverStatus::InvalidInput;
+  bool have_guess = false;
+  bool have_duals = false;
+  bool prepared = false;
+  double mu = 0.1;
+  double delta_w_last = 0.0;
+  int nreg = 0;
+  // filter
+  std::vector<std::pair<double, double>> filter;
+  int nfilter = 0;
+
+  Impl(OcpProblem& p, const Options& o) : prob(p), opt(o), N(p.N()), nx(p.nx()), nu(p.nu()) {
+    cur.resize(N + 1);
+    trial.resize(N + 1);
+    best.resize(N + 1);
+    ev.resize(N + 1);
+    evt.resize(N + 1);
+    wk.resize(N + 1);
+    empty_u.resize(0);
+    for (int k = 0; k <= N; ++k) {
+      Work& w = wk[k];
+      w.nu = k < N ? nu : 0;
+      w.nv = w.nu + nx;
+      w.nc_max = p.maxEqualities(k);
+      w.ng_max = p.maxInequalities(k);
+      w.ni_max = w.ng_max + 2 * w.nv;
+      // rows of E: own equalities + propagated rows from k+1 (at most nx after reduction)
+      w.m_max = w.nc_max + (k < N ? nx : 0);
+      for (auto* vs : {&cur, &trial, &best}) {
+        Vars& v = (*vs)[k];
+        v.x = VectorXd::Zero(nx);
+        v.u = VectorXd::Zero(w.nu);
+        v.lam = VectorXd::Zero(nx);
+        v.mu = VectorXd::Zero(w.nc_max);
+        v.s = VectorXd::Ones(w.ni_max);
+        v.z = VectorXd::Ones(w.ni_max);
+      }
+      for (auto* es : {&ev, &evt}) {
+        Eval& e = (*es)[k];
+        e.f = VectorXd::Zero(nx);
+        e.BA = MatrixXd::Zero(nx, w.nv);
+        e.c = VectorXd::Zero(w.nc_max);
+        e.C = MatrixXd::Zero(w.nc_max, w.nv);
+        e.g = VectorXd::Zero(w.ng_max);
+        e.G = MatrixXd::Zero(w.ng_max, w.nv);
+        e.gradf = VectorXd::Zero(w.nv);
+      }
+      w.bidx.assign(2 * w.nv, 0);
+      w.bsgn.assign(2 * w.nv, 0.0);
+      w.bval.assign(2 * w.nv, 0.0);
+      w.Hcost = MatrixXd::Zero(w.nv, w.nv);
+      w.wref = VectorXd::Zero(w.nv);
+      w.lin = VectorXd::Zero(w.nv);
+      w.dwr = VectorXd::Zero(w.nv);
+      w.H = MatrixXd::Zero(w.nv, w.nv);
+      w.h = VectorXd::Zero(w.nv);
+      w.b = VectorXd::Zero(nx);
+      w.sig = VectorXd::Zero(w.ni_max);
+      w.coef = VectorXd::Zero(w.ni_max);
+      w.rg = VectorXd::Zero(w.ni_max);
+      w.Gs = MatrixXd::Zero(w.ng_max, w.nv);
+      w.tx = VectorXd::Zero(nx);
+      w.PBA = MatrixXd::Zero(nx, w.nv);
+      w.Ha = MatrixXd::Zero(w.nv + 1, w.nv + 1);
+      w.Hp = MatrixXd::Zero(w.nv + 1, w.nv + 1);
+      w.E = MatrixXd::Zero(std::max(w.m_max, 1), w.nv + 1);
+      w.L = MatrixXd::Zero(std::max(w.m_max, 1), std::max(w.m_max, 1));
+      w.perm.assign(std::max(w.nu, 1), 0);
+      w.W = MatrixXd::Zero(std::max(w.nu, 1), w.nv + 1);
+      w.Y = MatrixXd::Zero(std::max(w.nu, 1), w.nv + 1);
+      w.Hr = MatrixXd::Zero(w.nv + 1, w.nv + 1);
+      w.K = MatrixXd::Zero(std::max(w.nu, 1), nx + 1);
+      w.P = MatrixXd::Zero(nx, nx);
+      w.p = VectorXd::Zero(nx);
+      w.Gp = MatrixXd::Zero(nx, nx);
+      w.gp = VectorXd::Zero(nx);
+      w.dx = VectorXd::Zero(nx);
+      w.du = VectorXd::Zero(w.nu);
+      w.lamN = VectorXd::Zero(nx);
+      w.muN = VectorXd::Zero(w.nc_max);
+      w.ds = VectorXd::Zero(w.ni_max);
+      w.dz = VectorXd::Zero(w.ni_max);
+      w.up = VectorXd::Zero(w.nv + 1);
+      w.eta = VectorXd::Zero(std::max(w.m_max, 1));
+      w.etat = VectorXd::Zero(std::max(w.m_max, 1));
+      w.gv = VectorXd::Zero(std::max(w.nu, 1));
+      w.nuv = VectorXd::Zero(nx);
+    }
+    filter.assign(256, {0.0, 0.0});
+    sol.resize(p);
+  }
+
+  // ---------------------------------------------------------------------------------------
+  // Per-solve setup: active sizes, bound rows, cost Hessian. Returns false on a size problem.
+  bool setup() {
+    StageModel& model = prob.model();
+    for (int k = 0; k <= N; ++k) {
+      Work& w = wk[k];
+      w.nc = model.numEqualities(k);
+      w.ng = model.numInequalities(k);
+      if (w.nc < 0 || w.nc > w.nc_max || w.ng < 0 || w.ng > w.ng_max) return false;
+      w.nb = 0;
+      auto addBound = [&](int idx, double sgn, double val) {
+        w.bidx[w.nb] = idx;
+        w.bsgn[w.nb] = sgn;
+        w.bval[w.nb] = val;
+        ++w.nb;
+      };
+      if (k < N) {
+        for (int i = 0; i < nu; ++i) {
+          if (prob.u_lb[k][i] > -kInf) addBound(i, -1.0, prob.u_lb[k][i]);
+          if (prob.u_ub[k][i] < kInf) addBound(i, 1.0, prob.u_ub[k][i]);
+        }
+      }
+      if (k > 0) {
+        for (int i = 0; i < nx; ++i) {
+          if (prob.x_lb[k][i] > -kInf) addBound(w.nu + i, -1.0, prob.x_lb[k][i]);
+          if (prob.x_ub[k][i] < kInf) addBound(w.nu + i, 1.0, prob.x_ub[k][i]);
+        }
+      }
+      const StageCost& c = prob.cost[k];
+      w.Hcost.topLeftCorner(w.nu, w.nu) = c.R;
+      w.Hcost.bottomRightCorner(nx, nx) = c.Q;
+      w.Hcost.bottomLeftCorner(nx, w.nu) = c.M;
+      w.Hcost.topRightCorner(w.nu, nx) = c.M.transpose();
+      w.wref.head(w.nu) = c.u_ref;
+      w.wref.tail(nx) = c.x_ref;
+      w.lin.head(w.nu) = c.r;
+      w.lin.tail(nx) = c.q;
+    }
+    return true;
+  }
+
+  int ni(int k) const { return wk[k].ng + wk[k].nb; }
+
+  double wval(const Vars& v, int k, int idx) const {
+    return idx < wk[k].nu ? v.u[idx] : v.x[idx - wk[k].nu];
+  }
+
+  // Evaluates all functions at v into e (with Jacobians and cost gradient if jac).
+  bool evaluate(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac) {
+    StageModel& model = prob.model();
+    for (int k = 0; k <= N; ++k) {
+      const Vars& v = vs[k];
+      Work& w = wk[k];
+      Eval& e = es[k];
+      const VectorXd& u = v.u;
+      if (k < N) {
+        if (!model.dynamics(k, v.x, v.u, e.f, e.BA.rightCols(nx), e.BA.leftCols(nu), jac))
+          return false;
+        if (!e.f.allFinite()) return false;
+      }
+      if (w.nc > 0) {
+        if (!model.equalities(k, v.x, u, e.c.head(w.nc), e.C.block(0, w.nu, w.nc, nx),
+                              e.C.block(0, 0, w.nc, w.nu), jac))
+          return false;
+        if (!e.c.head(w.nc).allFinite()) return false;
+      }
+      if (w.ng > 0) {
+        if (!model.inequalities(k, v.x, u, e.g.head(w.ng), e.G.block(0, w.nu, w.ng, nx),
+                                e.G.block(0, 0, w.ng, w.nu), jac))
+          return false;
+        if (!e.g.head(w.ng).allFinite()) return false;
+      }
+      w.dwr.head(w.nu) = v.u - w.wref.head(w.nu);
+      w.dwr.tail(nx) = v.x - w.wref.tail(nx);
+      if (jac) {
+        e.gradf.noalias() = w.Hcost * w.dwr;
+        e.cost = 0.5 * w.dwr.dot(e.gradf);
+        e.gradf += w.lin;
+      } else {
+        e.cost = 0.5 * w.dwr.dot(w.Hcost * w.dwr);
+      }
+      e.cost += w.lin.head(w.nu).dot(v.u) + w.lin.tail(nx).dot(v.x);
+      if (jac &&
+          !(e.BA.allFinite() && e.C.topRows(w.nc).allFinite() && e.G.topRows(w.ng).allFinite()))
+        return false;
+    }
+    return true;
+  }
+
+  double ineqValue(const Vars& v, const Eval& e, int k, int i) const {
+    const Work& w = wk[k];
+    if (i < w.ng) return e.g[i] - opt.bound_relax;
+    const int j = i - w.ng;
+    return w.bsgn[j] * (wval(v, k, w.bidx[j]) - w.bval[j]) -
+           opt.bound_relax * std::max(1.0, std::abs(w.bval[j]));
+  }
+
+  // Constraint violation (l1) and barrier objective.
+  void meritValues(const std::vector<Vars>& v, const std::vector<Eval>& es, double mu_,
+                   double& theta, double& phi, double& cost) const {
+    theta = (v[0].x - prob.x0).lpNorm<1>();
+    phi = 0.0;
+    cost = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const Work& w = wk[k];
+      const Eval& e = es[k];
+      const Vars& vk = v[k];
+      cost += e.cost;
+      if (k < N) theta += (e.f - v[k + 1].x).lpNorm<1>();
+      if (w.nc > 0) theta += e.c.head(w.nc).lpNorm<1>();
+      for (int i = 0; i < ni(k); ++i) {
+        theta += std::abs(ineqValue(vk, e, k, i) + vk.s[i]);
+        phi -= std::log(vk.s[i]);
+      }
+    }
+    phi = cost + mu_ * phi;
+  }
+
+  // KKT residuals at the current iterate (needs ev with Jacobians).
+  void residuals(double mu_, double& primal, double& dual, double& compl0, double& complmu,
+                 double& sd, double& sc, double& max_viol) {
+    primal = (cur[0].x - prob.x0).lpNorm<Eigen::Infinity>();
+    max_viol = primal;
+    dual = 0.0;
+    compl0 = 0.0;
+    complmu = 0.0;
+    double sum_mult = 0.0, sum_z = 0.0;
+    int n_mult = 0, n_z = 0;
+    for (int k = 0; k <= N; ++k) {
+      Work& w = wk[k];
+      const Eval& e = ev[k];
+      const Vars& v = cur[k];
+      if (k < N) {
+        const double d = (e.f - cur[k + 1].x).lpNorm<Eigen::Infinity>();
+        primal = std::max(primal, d);
+        max_viol = std::max(max_viol, d);
+      }
+      if (w.nc > 0) {
+        const double d = e.c.head(w.nc).lpNorm<Eigen::Infinity>();
+        primal = std::max(primal, d);
+        max_viol = std::max(max_viol, d);
+      }
+      // Lagrangian gradient in [u; x]
+      w.dwr = e.gradf;
+      if (k < N) w.dwr.noalias() += e.BA.transpose() * cur[k + 1].lam;
+      w.dwr.tail(nx) -= v.lam;
+      if (w.nc > 0) w.dwr.noalias() += e.C.topRows(w.nc).transpose() * v.mu.head(w.nc);
+      if (w.ng > 0) w.dwr.noalias() += e.G.topRows(w.ng).transpose() * v.z.head(w.ng);
+      for (int j = 0; j < w.nb; ++j) w.dwr[w.bidx[j]] += w.bsgn[j] * v.z[w.ng + j];
+      if (opt.print_level > 1 && w.dwr.lpNorm<Eigen::Infinity>() > dual) {
+        Eigen::Index im;
+        w.dwr.cwiseAbs().maxCoeff(&im);
+        std::printf("   dual max stage %d comp %d val %.3e\n", k, int(im), w.dwr[im]);
+      }
+      dual = std::max(dual, w.dwr.lpNorm<Eigen::Infinity>());
+      for (int i = 0; i < ni(k); ++i) {
+        const double gi = ineqValue(v, e, k, i);
+        primal = std::max(primal, std::abs(gi + v.s[i]));
+        max_viol = std::max(max_viol, gi);
+        compl0 = std::max(compl0, v.s[i] * v.z[i]);
+        complmu = std::max(complmu, std::abs(v.s[i] * v.z[i] - mu_));
+        sum_z += std::abs(v.z[i]);
+        ++n_z;
+      }
+      sum_mult += v.lam.lpNorm<1>() + v.mu.head(w.nc).lpNorm<1>();
+      n_mult += nx + w.nc;
+    }
+    const double smax = 100.0;
+    sd = std::max(smax, (sum_mult + sum_z) / std::max(1, n_mult + n_z)) / smax;
+    sc = std::max(smax, sum_z / std::max(1, n_z)) / smax;
+  }
+
+  // ---------------------------------------------------------------------------------------
+  // Newton system: condensation of the inequalities into H, h.
+  void condense(double mu_) {
+    for (int k = 0; k <= N; ++k) {
+      Work& w = wk[k];
+      const Eval& e = ev[k];
+      const Vars& v = cur[k];
+      w.H = w.Hcost;
+      w.h = e.gradf;
+      const int n = ni(k);
+      for (int i = 0; i < n; ++i) {
+        const double si = v.s[i];
+        w.sig[i] = v.z[i] / si;
+        w.rg[i] = ineqValue(v, e, k, i) + si;
+        w.coef[i] = mu_ / si + w.sig[i] * w.rg[i];
+      }
+      if (w.ng > 0) {
+        w.Gs.topRows(w.ng) = w.sig.head(w.ng).cwiseSqrt().asDiagonal() * e.G.topRows(w.ng);
+        w.H.noalias() += w.Gs.topRows(w.ng).transpose() * w.Gs.topRows(w.ng);
+        w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
+      }
+      for (int j = 0; j < w.nb; ++j) {
+        const int idx = w.bidx[j];
+        w.H(idx, idx) += w.sig[w.ng + j];
+        w.h[idx] += w.bsgn[j] * w.coef[w.ng + j];
+      }
+      if (k < N) w.b = e.f - cur[k + 1].x;
+    }
+  }
+
+  // Row echelon reduction of rows [r0, m) of E on the x columns [c0, c0+nx); returns the rank
+  // and records the residual of the rows that became zero.
+  int echelonX(Work& w, int r0, int c0, double& incons) {
+    const int m = w.m;
+    int r = r0;
+    double scale = 0.0;
+    for (int i = r0; i < m; ++i)
+      for (int j = c0; j < c0 + nx; ++j) scale = std::max(scale, std::abs(w.E(i, j)));
+    const double tol = opt.pivot_tol * std::max(1.0, scale);
+    const int ncol = w.nv + 1;
+    for (int j = c0; j < c0 + nx && r < m; ++j) {
+      int ip = r;
+      double best_abs = std::abs(w.E(r, j));
+      for (int i = r + 1; i < m; ++i)
+        if (std::abs(w.E(i, j)) > best_abs) best_abs = std::abs(w.E(i, j)), ip = i;
+      if (best_abs <= tol) continue;
+      if (ip != r) {
+        w.E.row(r).head(ncol).swap(w.E.row(ip).head(ncol));
+        w.L.row(r).head(m).swap(w.L.row(ip).head(m));
+      }
+      const double piv = w.E(r, j);
+      for (int i = r + 1; i < m; ++i) {
+        const double f = w.E(i, j) / piv;
+        if (f == 0.0) continue;
+        w.E.row(i).segment(j, ncol - j) -= f * w.E.row(r).segment(j, ncol - j);
+        w.L.row(i).head(m) -= f * w.L.row(r).head(m);
+        w.E(i, j) = 0.0;
+      }
+      ++r;
+    }
+    incons = 0.0;
+    for (int i = r; i < m; ++i) incons = std::max(incons, std::abs(w.E(i, w.nv)));
+    return r - r0;
+  }
+
+  // Backward generalized Riccati recursion with regularisation delta on the Hessian.
+  bool backward(double delta) {
+    // terminal stage
+    {
+      Work& w = wk[N];
+      w.P = w.H;
+      w.P.diagonal().array() += delta;
+      w.p = w.h;
+      w.m = w.nc;
+      w.rho = 0;
+      if (w.m > 0) {
+        w.E.topLeftCorner(w.m, nx) = ev[N].C.topRows(w.nc);
+        w.E.col(nx).head(w.m) = ev[N].c.head(w.nc);
+        w.L.topLeftCorner(w.m, w.m).setIdentity();
+        w.mk = echelonX(w, 0, 0, w.inconsistency);
+        w.Gp.topRows(w.mk) = w.E.block(0, 0, w.mk, nx);
+        w.gp.head(w.mk) = w.E.col(nx).head(w.mk);
+      } else {
+        w.mk = 0;
+        w.inconsistency = 0.0;
+      }
+    }
+    for (int k = N - 1; k >= 0; --k) {
+      Work& w = wk[k];
+      const Work& wn = wk[k + 1];
+      const Eval& e = ev[k];
+      const int nv = w.nv;
+      // Ha = [H + BA' P BA, h + BA'(P b + p); ., 0]
+      w.PBA.noalias() = wn.P * e.BA;
+      auto Hbar = w.Ha.topLeftCorner(nv, nv);
+      Hbar = w.H;
+      Hbar.diagonal().array() += delta;
+      Hbar.noalias() += e.BA.transpose() * w.PBA;
+      w.tx = wn.p;
+      w.tx.noalias() += wn.P * w.b;
+      w.Ha.col(nv).head(nv) = w.h;
+      w.Ha.col(nv).head(nv).noalias() += e.BA.transpose() * w.tx;
+      w.Ha.row(nv).head(nv) = w.Ha.col(nv).head(nv).transpose();
+      w.Ha(nv, nv) = 0.0;
+      // E = [C c; Gp' BA, Gp' b + gp]
+      w.m_next = wn.mk;
+      w.m = w.nc + wn.mk;
+      const int m = w.m;
+      if (w.nc > 0) {
+        w.E.topLeftCorner(w.nc, nv) = e.C.topRows(w.nc);
+        w.E.col(nv).head(w.nc) = e.c.head(w.nc);
+      }
+      if (wn.mk > 0) {
+        w.E.block(w.nc, 0, wn.mk, nv).noalias() = wn.Gp.topRows(wn.mk) * e.BA;
+        w.E.col(nv).segment(w.nc, wn.mk) = wn.gp.head(wn.mk);
+        w.E.col(nv).segment(w.nc, wn.mk).noalias() += wn.Gp.topRows(wn.mk) * w.b;
+      }
+      for (int i = 0; i < nu; ++i) w.perm[i] = i;
+      w.rho = 0;
+      if (m > 0) {
+        w.L.topLeftCorner(m, m).setIdentity();
+        // phase 1: full pivoting on the u block
+        double scale = w.E.topLeftCorner(m, nu).lpNorm<Eigen::Infinity>();
+        const double tol = opt.pivot_tol * std::max(1.0, scale);
+        int t = 0;
+        for (; t < std::min(m, nu); ++t) {
+          int ip = t, jp = t;
+          double best_abs = 0.0;
+          for (int j = t; j < nu; ++j)
+            for (int i = t; i < m; ++i)
+              if (std::abs(w.E(i, j)) > best_abs) best_abs = std::abs(w.E(i, j)), ip = i, jp = j;
+          if (best_abs <= tol) break;
+          if (ip != t) {
+            w.E.row(t).swap(w.E.row(ip));
+            w.L.row(t).head(m).swap(w.L.row(ip).head(m));
+          }
+          if (jp != t) {
+            w.E.col(t).head(m).swap(w.E.col(jp).head(m));
+            std::swap(w.perm[t], w.perm[jp]);
+          }
+          const double piv = w.E(t, t);
+          for (int i = t + 1; i < m; ++i) {
+            const double f = w.E(i, t) / piv;
+            if (f == 0.0) continue;
+            w.E.row(i).segment(t, nv + 1 - t) -= f * w.E.row(t).segment(t, nv + 1 - t);
+            w.L.row(i).head(m) -= f * w.L.row(t).head(m);
+            w.E(i, t) = 0.0;
+          }
+        }
+        w.rho = t;
+        if (m > w.rho) w.E.block(w.rho, 0, m - w.rho, nu).setZero();
+        // phase 2: echelon form of the state-only rows
+        w.mk = echelonX(w, w.rho, nu, w.inconsistency);
+        w.Gp.topRows(w.mk) = w.E.block(w.rho, nu, w.mk, nx);
+        w.gp.head(w.mk) = w.E.col(nv).segment(w.rho, w.mk);
+      } else {
+        w.mk = 0;
+        w.inconsistency = 0.0;
+      }
+      // symmetric permutation of the u part of Ha into Hp
+      const int na = nv + 1;
+      for (int j = 0; j < na; ++j) {
+        const int pj = j < nu ? w.perm[j] : j;
+        for (int i = 0; i < na; ++i) {
+          const int pi = i < nu ? w.perm[i] : i;
+          w.Hp(i, j) = w.Ha(pi, pj);
+        }
+      }
+      const int rho = w.rho, n2 = na - rho, nz = nu - rho;
+      auto Hr = w.Hr.topLeftCorner(n2, n2);
+      if (rho > 0) {
+        auto Wb = w.W.topLeftCorner(rho, n2);
+        Wb = -w.E.block(0, rho, rho, n2);
+        w.E.topLeftCorner(rho, rho).triangularView<Eigen::Upper>().solveInPlace(Wb);
+        auto Yb = w.Y.topLeftCorner(rho, n2);
+        Yb = w.Hp.block(0, rho, rho, n2);
+        Yb.noalias() += w.Hp.topLeftCorner(rho, rho) * Wb;
+        Hr = w.Hp.bottomRightCorner(n2, n2);
+        Hr.noalias() += w.Hp.block(0, rho, rho, n2).transpose() * Wb;
+        Hr.noalias() += Wb.transpose() * Yb;
+      } else {
+        Hr = w.Hp;
+      }
+      // Riccati step on the free inputs u2
+      if (nz > 0) {
+        Eigen::Ref<MatrixXd> Ruu = w.Hr.topLeftCorner(nz, nz);
+        Eigen::LLT<Eigen::Ref<MatrixXd>> llt(Ruu);
+        if (llt.info() != Eigen::Success) return false;
+        auto V = w.Hr.block(0, nz, nz, nx + 1);
+        llt.matrixL().solveInPlace(V);
+        w.P = w.Hr.block(nz, nz, nx, nx);
+        w.P.noalias() -= V.leftCols(nx).transpose() * V.leftCols(nx);
+        w.p = w.Hr.col(nz + nx).segment(nz, nx);
+        w.p.noalias() -= V.leftCols(nx).transpose() * V.col(nx);
+        llt.matrixU().solveInPlace(V);
+        w.K.topRows(nz) = -V;
+      } else {
+        w.P = w.Hr.block(0, 0, nx, nx);
+        w.p = w.Hr.col(nx).head(nx);
+      }
+      if (!w.P.allFinite()) return false;
+    }
+    return true;
+  }
+
+  // Backward pass with Ipopt-style inertia correction (increasing delta_w).
+  bool factorise() {
+    double delta = 0.0;
+    if (backward(0.0)) return true;
+    delta = delta_w_last == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last / 3.0);
+    for (int it = 0; it < 40; ++it) {
+      ++nreg;
+      if (backward(delta)) {
+        delta_w_last = delta;
+        return true;
+      }
+      delta *= delta_w_last == 0.0 ? 100.0 : 8.0;
+      if (delta > 1e40) break;
+    }
+    return false;
+  }
+
+  // Forward pass: primal step and new multipliers, given dx0.
+  void forward(const Eigen::Ref<const VectorXd>& dx0) {
+    wk[0].dx = dx0;
+    wk[0].nuv.head(wk[0].mk).setZero();
+    for (int k = 0; k < N; ++k) {
+      Work& w = wk[k];
+      Work& wn = wk[k + 1];
+      const int rho = w.rho, nz = nu - rho, nv = w.nv;
+      // up = [u1; u2; x; 1] in permuted order
+      auto u2 = w.up.segment(rho, nz);
+      if (nz > 0) {
+        u2.noalias() = w.K.topLeftCorner(nz, nx) * w.dx;
+        u2 += w.K.col(nx).head(nz);
+      }
+      w.up.segment(nu, nx) = w.dx;
+      w.up[nv] = 1.0;
+      if (rho > 0)
+        w.up.head(rho).noalias() = w.W.topLeftCorner(rho, nv + 1 - rho) * w.up.tail(nv + 1 - rho);
+      for (int i = 0; i < nu; ++i) w.du[w.perm[i]] = w.up[i];
+      // multipliers of the stage's constraint rows
+      const int m = w.m;
+      if (m > 0) {
+        w.etat.head(m).setZero();
+        if (rho > 0) {
+          w.gv.head(rho).noalias() = w.Hp.topRows(rho) * w.up;
+          auto e1 = w.etat.head(rho);
+          e1 = -w.gv.head(rho);
+          w.E.topLeftCorner(rho, rho).transpose().triangularView<Eigen::Lower>().solveInPlace(e1);
+        }
+        if (w.mk > 0) w.etat.segment(rho, w.mk) = w.nuv.head(w.mk);
+        w.eta.head(m).noalias() = w.L.topLeftCorner(m, m).transpose() * w.etat.head(m);
+        w.muN.head(w.nc) = w.eta.head(w.nc);
+        wn.nuv.head(w.m_next) = w.eta.segment(w.nc, w.m_next);
+      } else {
+        wn.nuv.head(w.m_next).setZero();
+      }
+      // state propagation and dynamics multiplier
+      wn.dx = w.b;
+      wn.dx.noalias() += ev[k].BA.leftCols(nu) * w.du;
+      wn.dx.noalias() += ev[k].BA.rightCols(nx) * w.dx;
+      wn.lamN = wn.p;
+      wn.lamN.noalias() += wn.P * wn.dx;
+      if (wn.mk > 0) wn.lamN.noalias() += wn.Gp.topRows(wn.mk).transpose() * wn.nuv.head(wn.mk);
+    }
+    {
+      Work& w = wk[0];
+      w.lamN = w.p;
+      w.lamN.noalias() += w.P * w.dx;
+    }
+    {
+      Work& w = wk[N];
+      if (w.m > 0) {
+        w.etat.head(w.m).setZero();
+        w.etat.head(w.mk) = w.nuv.head(w.mk);
+        w.eta.head(w.m).noalias() = w.L.topLeftCorner(w.m, w.m).transpose() * w.etat.head(w.m);
+        w.muN.head(w.nc) = w.eta.head(w.nc);
+      }
+    }
+    // slack and multiplier steps
+    for (int k = 0; k <= N; ++k) {
+      Work& w = wk[k];
+      const Vars& v = cur[k];
+      const int n = ni(k);
+      if (w.ng > 0) {
+        w.ds.head(w.ng).noalias() = -(ev[k].G.topRows(w.ng).leftCols(w.nu) * w.du);
+        w.ds.head(w.ng).noalias() -= ev[k].G.topRows(w.ng).rightCols(nx) * w.dx;
+      }
+      for (int j = 0; j < w.nb; ++j) {
+        const int idx = w.bidx[j];
+        const double dwi = idx < w.nu ? w.du[idx] : w.dx[idx - w.nu];
+        w.ds[w.ng + j] = -w.bsgn[j] * dwi;
+      }
+      for (int i = 0; i < n; ++i) {
+        w.ds[i] -= w.rg[i];
+        w.dz[i] = mu / v.s[i] - v.z[i] - w.sig[i] * w.ds[i];
+      }
+    }
+  }
+
+  // Linear inconsistency of the step (constraint rows the recursion could not satisfy).
+  double inconsistency() const {
+    double r = 0.0;
+    for (int k = 0; k <= N; ++k) r = std::max(r, wk[k].inconsistency);
+    const Work& w = wk[0];
+    for (int i = 0; i < w.mk; ++i) r = std::max(r, std::abs(w.Gp.row(i).dot(w.dx) + w.gp[i]));
+    return r;
+  }
+
+  void fractionToBoundary(double tau, double& ap, double& ad) const {
+    ap = 1.0;
+    ad = 1.0;
+    for (int k = 0; k <= N; ++k) {
+      const Work& w = wk[k];
+      const Vars& v = cur[k];
+      for (int i = 0; i < ni(k); ++i) {
+        if (w.ds[i] < 0.0) ap = std::min(ap, -tau * v.s[i] / w.ds[i]);
+        if (w.dz[i] < 0.0) ad = std::min(ad, -tau * v.z[i] / w.dz[i]);
+      }
+    }
+  }
+
+  void makeTrial(double a) {
+    for (int k = 0; k <= N; ++k) {
+      const Work& w = wk[k];
+      trial[k].x = cur[k].x + a * w.dx;
+      if (w.nu > 0) trial[k].u = cur[k].u + a * w.du;
+      const int n = ni(k);
+      trial[k].s.head(n) = cur[k].s.head(n) + a * w.ds.head(n);
+    }
+  }
+
+  void acceptTrial(double a, double ad, double mu_) {
+    for (int k = 0; k <= N; ++k) {
+      Work& w = wk[k];
+      Vars& v = cur[k];
+      v.x.swap(trial[k].x);
+      v.u.swap(trial[k].u);
+      v.s.swap(trial[k].s);
+      v.lam += a * (w.lamN - v.lam);
+      if (w.nc > 0) v.mu.head(w.nc) += a * (w.muN.head(w.nc) - v.mu.head(w.nc));
+      const int n = ni(k);
+      for (int i = 0; i < n; ++i) {
+        double zi = v.z[i] + ad * w.dz[i];
+        const double kap = 1e10;
+        zi = std::min(std::max(zi, mu_ / (kap * v.s[i])), kap * mu_ / v.s[i]);
+        v.z[i] = zi;
+      }
+    }
+  }
+
+  double gradPhiDir(double mu_) const {
+    double d = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      const Work& w = wk[k];
+      const Eval& e = ev[k];
+      if (w.nu > 0) d += e.gradf.head(w.nu).dot(w.du);
+      d += e.gradf.tail(nx).dot(w.dx);
+      for (int i = 0; i < ni(k); ++i) d -= mu_ * w.ds[i] / cur[k].s[i];
+    }
+    return d;
+  }
+
+  void copyVars(std::vector<Vars>& dst, const std::vector<Vars>& src) {
+    for (int k = 0; k <= N; ++k) {
+      dst[k].x = src[k].x;
+      dst[k].u = src[k].u;
+      dst[k].lam = src[k].lam;
+      dst[k].mu = src[k].mu;
+      dst[k].s = src[k].s;
+      dst[k].z = src[k].z;
+    }
+  }
+
+  void coldStart() {
+    for (int k = 0; k <= N; ++k) {
+      cur[k].x = prob.x0;
+      if (k < N) cur[k].u = prob.cost[k].u_ref;
+      cur[k].lam.setZero();
+      cur[k].mu.setZero();
+    }
+    // keep inputs inside their bounds
+    for (int k = 0; k < N; ++k) cur[k].u = cur[k].u.cwiseMax(prob.u_lb[k]).cwiseMin(prob.u_ub[k]);
+  }
+
+  // Slacks from the inequality values; z from mu/s (cold) or kept (warm).
+  void initSlacks(bool warm, double mu_) {
+    const double push = warm ? opt.slack_push_warm : opt.slack_push;
+    for (int k = 0; k <= N; ++k) {
+      Vars& v = cur[k];
+      for (int i = 0; i < ni(k); ++i) {
+        const double gi = ineqValue(v, ev[k], k, i);
+        v.s[i] = std::max(-gi, push * std::max(1.0, std::abs(gi)));
+        if (!warm || !have_duals || !(v.z[i] > 0.0))
+          v.z[i] = std::min(1e3, mu_ / v.s[i]);
+        else
+          v.z[i] = std::max(v.z[i], 1e-2 * mu_ / v.s[i]);
+      }
+    }
+  }
+
+  void writeSolution() {
+    for (int k = 0; k <= N; ++k) {
+      const Work& w = wk[k];
+      const Vars& v = cur[k];
+      sol.x[k] = v.x;
+      sol.lam[k] = v.lam;
+      sol.mu[k].setZero();
+      sol.mu[k].head(w.nc) = v.mu.head(w.nc);
+      sol.z[k].setZero();
+      sol.z[k].head(w.ng) = v.z.head(w.ng);
+      sol.z_x_lb[k].setZero();
+      sol.z_x_ub[k].setZero();
+      if (k < N) {
+        sol.u[k] = v.u;
+        sol.z_u_lb[k].setZero();
+        sol.z_u_ub[k].setZero();
+      }
+      for (int j = 0; j < w.nb; ++j) {
+        const int idx = w.bidx[j];
+        const double zj = v.z[w.ng + j];
+        if (idx < w.nu)
+          (w.bsgn[j] > 0 ? sol.z_u_ub[k] : sol.z_u_lb[k])[idx] = zj;
+        else
+          (w.bsgn[j] > 0 ? sol.z_x_ub[k] : sol.z_x_lb[k])[idx - w.nu] = zj;
+      }
+    }
+  }
+
+  bool filterAcceptable(double theta, double phi) const {
+    for (int i = 0; i < nfilter; ++i)
+      if (theta >= filter[i].first && phi >= filter[i].second) return false;
+    return true;
+  }
+  void filterAdd(double theta, double phi) {
+    if (nfilter < static_cast<int>(filter.size())) {
+      filter[nfilter++] = {theta, phi};
+    } else {
+      // overwrite the entry with the largest theta (least useful)
+      int j = 0;
+      for (int i = 1; i < nfilter; ++i)
+        if (filter[i].first > filter[j].first) j = i;
+      filter[j] = {theta, phi};
+    }
+  }
+
+  SolverStatus invalid() {
+    status = SolverStatus::InvalidInput;
+    st = SolverStats{};
+    return status;
+  }
+
+  SolverStatus finish(SolverStatus s, Clock::time_point t0, double best_err, double err) {
+    if (s != SolverStatus::Solved && best_err < err) {
+      copyVars(cur, best);
+    }
+    writeSolution();
+    have_guess = true;
+    have_duals = true;
+    status = s;
+    st.solve_time_s = seconds(t0, Clock::now());
+    st.barrier = mu;
+    st.regularisations = nreg;
+    return s;
+  }
+
+  // -------------------------------------------------------------------------------------
+  SolverStatus solve() {
+    const auto t0 = Clock::now();
+    st = SolverStats{};
+    nreg = 0;
+    prepared = false;
+    if (prob.check() != ProblemCheck::Ok) return invalid();
+    if (!setup()) return invalid();
+    const bool warm = have_guess;
+    for (int k = 0; k <= N; ++k)
+      if (!cur[k].x.allFinite() || !cur[k].u.allFinite()) {
+        coldStart();
+        break;
+      }
+    if (!warm) coldStart();
+    mu = warm ? opt.mu_init_warm : opt.mu_init;
+    if (!evaluate(cur, ev, true)) {
+      // a warm start may have left the model's domain: retry cold
+      coldStart();
+      if (!evaluate(cur, ev, true)) {
+        status = SolverStatus::NumericalFailure;
+        writeSolution();
+        st.solve_time_s = seconds(t0, Clock::now());
+        return status;
+      }
+    }
+    initSlacks(warm, mu);
+    nfilter = 0;
+    double theta, phi, cost;
+    meritValues(cur, ev, mu, theta, phi, cost);
+    const double theta_max = 1e4 * std::max(1.0, theta);
+    const double theta_min = 1e-4 * std::max(1.0, theta);
+    double best_err = kInf, err = kInf;
+    int ls_fail = 0, incons_count = 0;
+    for (int iter = 0;; ++iter) {
+      double primal, dual, c0, cmu, sd, sc, viol;
+      residuals(mu, primal, dual, c0, cmu, sd, sc, viol);
+      st.iterations = iter;
+      st.primal_residual = std::max(primal, 0.0);
+      st.dual_residual = dual;
+      st.complementarity = c0;
+      st.objective = cost;
+      err = std::max({primal, dual / sd, c0 / sc});
+      if (!std::isfinite(err)) return finish(SolverStatus::NumericalFailure, t0, best_err, kInf);
+      if (err < best_err) {
+        best_err = err;
+        copyVars(best, cur);
+      }
+      if (err <= opt.tol) return finish(SolverStatus::Solved, t0, best_err, err);
+      // monotone barrier update
+      while (mu > opt.mu_min && std::max({primal, dual / sd, cmu / sc}) <= opt.kappa_eps * mu) {
+        const double mu_new = std::max(std::max(opt.mu_min, opt.tol / 10.0),
+                                       std::min(opt.kappa_mu * mu, std::pow(mu, opt.theta_mu)));
+        if (mu_new >= mu) break;
+        mu = mu_new;
+        nfilter = 0;
+        cmu = 0.0;
+        for (int k = 0; k <= N; ++k)
+          for (int i = 0; i < ni(k); ++i)
+            cmu = std::max(cmu, std::abs(cur[k].s[i] * cur[k].z[i] - mu));
+      }
+      if (iter >= opt.max_iterations) return finish(SolverStatus::MaxIterations, t0, best_err, err);
+      if (seconds(t0, Clock::now()) > opt.time_limit_s)
+        return finish(SolverStatus::TimeLimit, t0, best_err, err);
+      // Newton step
+      condense(mu);
+      if (!factorise()) return finish(SolverStatus::NumericalFailure, t0, best_err, err);
+      wk[0].tx = prob.x0 - cur[0].x;
+      forward(wk[0].tx);
+      const double inc = inconsistency();
+      incons_count = inc > std::max(1e-6, 10 * opt.tol) ? incons_count + 1 : 0;
+      if (incons_count >= 8) return finish(SolverStatus::LocalInfeasibility, t0, best_err, err);
+      const double tau = std::max(opt.tau_min, 1.0 - mu);
+      double amax, az;
+      fractionToBoundary(tau, amax, az);
+      meritValues(cur, ev, mu, theta, phi, cost);
+      const double dphi = gradPhiDir(mu);
+      // filter line search
+      bool accepted = false;
+      double a = amax;
+      const double gamma_theta = 1e-5, gamma_phi = 1e-8, eta_phi = 1e-8, s_theta = 1.1, s_phi = 2.3,
+                   delta_sw = 1.0;
+      double a_min = 1e-10;
+      if (dphi < 0.0)
+        a_min = std::max(
+            1e-12, 0.05 * std::min({gamma_theta, gamma_phi * theta / (-dphi),
+                                    delta_sw * std::pow(theta, s_theta) / std::pow(-dphi, s_phi)}));
+      else
+        a_min = std::max(1e-12, 0.05 * gamma_theta);
+      bool first = true, trial_has_jac = false, last_finite = false;
+      double th_t = 0, ph_t = 0, c_t = 0;
+      for (int ls = 0; ls < 60; ++ls) {
+        makeTrial(a);
+        trial_has_jac = first;
+        const bool ok = evaluate(trial, evt, first);
+        first = false;
+        if (ok) {
+          meritValues(trial, evt, mu, th_t, ph_t, c_t);
+          last_finite = std::isfinite(th_t) && std::isfinite(ph_t);
+        } else {
+          last_finite = false;
+        }
+        if (last_finite && th_t <= theta_max) {
+          if (filterAcceptable(th_t, ph_t)) {
+            const bool switching =
+                dphi < 0.0 && a * std::pow(-dphi, s_phi) > delta_sw * std::pow(theta, s_theta);
+            if (switching && theta <= theta_min) {
+              if (ph_t <= phi + eta_phi * a * dphi) {
+                accepted = true;
+                break;
+              }
+            } else if (th_t <= (1.0 - gamma_theta) * theta || ph_t <= phi - gamma_phi * theta) {
+              filterAdd((1.0 - gamma_theta) * theta, phi - gamma_phi * theta);
+              accepted = true;
+              break;
+            }
+          }
+        }
+        a *= 0.5;
+        if (a < a_min) break;
+      }
+      if (!accepted) {
+        ++ls_fail;
+        if (ls_fail >= opt.max_line_search_failures)
+          return finish(theta > std::sqrt(opt.tol) ? SolverStatus::LocalInfeasibility
+                                                   : SolverStatus::NumericalFailure,
+                        t0, best_err, err);
+        // recovery: take the full fraction-to-boundary step and forget the filter
+        nfilter = 0;
+        a = amax;
+        makeTrial(a);
+        trial_has_jac = true;
+        if (!evaluate(trial, evt, true))
+          return finish(SolverStatus::NumericalFailure, t0, best_err, err);
+        meritValues(trial, evt, mu, th_t, ph_t, c_t);
+      } else {
+        ls_fail = 0;
+      }
+      if (!trial_has_jac) {
+        if (!evaluate(trial, evt, true))
+          return finish(SolverStatus::NumericalFailure, t0, best_err, err);
+      }
+      if (opt.print_level > 0)
+        std::printf(
+            "%3d mu %.1e th %.3e phi %.6e pr %.2e du %.2e co %.2e a %.2e az %.2e amax %.2e acc %d "
+            "dphi %.2e reg %d\n",
+            iter, mu, theta, phi, primal, dual, c0, a, az, amax, accepted ? 1 : 0, dphi, nreg);
+      acceptTrial(a, az, mu);
+      std::swap(ev, evt);
+      cost = c_t;
+      theta = th_t;
+    }
+  }
+
+  // -------------------------------------------------------------------------------------
+  SolverStatus prepare() {
+    const auto t0 = Clock::now();
+    prepared = false;
+    st = SolverStats{};
+    if (prob.check() != ProblemCheck::Ok) return invalid();
+    if (!setup()) return invalid();
+    if (!have_guess) {
+      coldStart();
+    }
+    mu = opt.mu_rti;
+    if (!evaluate(cur, ev, true)) {
+      status = SolverStatus::NumericalFailure;
+      return status;
+    }
+    if (!have_guess) {
+      initSlacks(false, mu);
+      have_guess = true;
+    } else {
+      for (int k = 0; k <= N; ++k)
+        for (int i = 0; i < ni(k); ++i) {
+          Vars& v = cur[k];
+          if (!(v.s[i] > 0.0)) v.s[i] = opt.slack_push_warm;
+          if (!(v.z[i] > 0.0)) v.z[i] = mu / v.s[i];
+        }
+    }
+    condense(mu);
+    if (!factorise()) {
+      status = SolverStatus::NumericalFailure;
+      return status;
+    }
+    prepared = true;
+    status = SolverStatus::Solved;
+    st.solve_time_s = seconds(t0, Clock::now());
+    return status;
+  }
+
+  SolverStatus feedback(const Eigen::Ref<const VectorXd>& x0) {
+    const auto t0 = Clock::now();
+    if (x0.size() != nx || !x0.allFinite()) return invalid();
+    if (!prepared) {
+      status = SolverStatus::NumericalFailure;
+      return status;
+    }
+    prob.x0 = x0;
+    wk[0].tx = x0 - cur[0].x;
+    forward(wk[0].tx);
+    const double tau = std::max(opt.tau_min, 1.0 - mu);
+    double amax, az;
+    fractionToBoundary(tau, amax, az);
+    makeTrial(amax);
+    acceptTrial(amax, az, mu);
+    prepared = false;
+    writeSolution();
+    st.iterations = 1;
+    st.barrier = mu;
+    st.solve_time_s = seconds(t0, Clock::now());
+    status = SolverStatus::Solved;
+    return status;
+  }
+
+  void shift() {
+    for (int k = 0; k < N; ++k) {
+      Vars& a = cur[k];
+      const Vars& b = cur[k + 1];
+      a.x = b.x;
+      a.lam = b.lam;
+      const Eigen::Index nm = std::min(a.mu.size(), b.mu.size());
+      a.mu.head(nm) = b.mu.head(nm);
+      const Eigen::Index ns = std::min(a.s.size(), b.s.size());
+      a.s.head(ns) = b.s.head(ns);
+      a.z.head(ns) = b.z.head(ns);
+      if (k + 1 < N) a.u = b.u;
+    }
+    prepared = false;
+  }
+
+  void setInitialGuess(const OcpSolution& g) {
+    if (static_cast<int>(g.x.size()) != N + 1 || static_cast<int>(g.u.size()) != N) return;
+    for (int k = 0; k <= N; ++k)
+      if (g.x[k].size() != nx || !g.x[k].allFinite()) return;
+    for (int k = 0; k < N; ++k)
+      if (g.u[k].size() != nu || !g.u[k].allFinite()) return;
+    for (int k = 0; k <= N; ++k) {
+      cur[k].x = g.x[k];
+      if (k < N) cur[k].u = g.u[k];
+    }
+    have_guess = true;
+    have_duals = false;
+    bool duals = static_cast<int>(g.lam.size()) == N + 1 &&
+                 static_cast<int>(g.mu.size()) == N + 1 && static_cast<int>(g.z.size()) == N + 1;
+    if (duals) {
+      setup();
+      for (int k = 0; k <= N && duals; ++k)
+        duals = g.lam[k].size() == nx && g.mu[k].size() == cur[k].mu.size() &&
+                g.z[k].size() == wk[k].ng_max;
+      if (duals) {
+        for (int k = 0; k <= N; ++k) {
+          Work& w = wk[k];
+          cur[k].lam = g.lam[k];
+          cur[k].mu = g.mu[k];
+          cur[k].z.head(w.ng) = g.z[k].head(w.ng);
+          for (int j = 0; j < w.nb; ++j) {
+            const int idx = w.bidx[j];
+            const bool up = w.bsgn[j] > 0;
+            double zj = 0.0;
+            if (idx < w.nu && static_cast<int>(g.z_u_lb.size()) == N)
+              zj = (up ? g.z_u_ub[k] : g.z_u_lb[k])[idx];
+            else if (idx >= w.nu && static_cast<int>(g.z_x_lb.size()) == N + 1)
+              zj = (up ? g.z_x_ub[k] : g.z_x_lb[k])[idx - w.nu];
+            cur[k].z[w.ng + j] = zj;
+          }
+        }
+        have_duals = true;
+      }
+    }
+  }
+};
+
+// -----------------------------------------------------------------------------------------
+RiccatiIpmSolver::RiccatiIpmSolver(OcpProblem& problem, const Options& options)
+    : impl_(std::make_unique<Impl>(problem, options)) {}
+RiccatiIpmSolver::~RiccatiIpmSolver() = default;
+
+SolverStatus RiccatiIpmSolver::solve() { return impl_->solve(); }
+void RiccatiIpmSolver::reset() {
+  impl_->have_guess = false;
+  impl_->have_duals = false;
+  impl_->prepared = false;
+}
+void RiccatiIpmSolver::setInitialGuess(const OcpSolution& guess) { impl_->setInitialGuess(guess); }
+void RiccatiIpmSolver::shift() { impl_->shift(); }
+const OcpSolution& RiccatiIpmSolver::solution() const { return impl_->sol; }
+const SolverStats& RiccatiIpmSolver::stats() const { return impl_->st; }
+SolverStatus RiccatiIpmSolver::status() const { return impl_->status; }
+OcpProblem& RiccatiIpmSolver::problem() { return impl_->prob; }
+RiccatiIpmSolver::Options& RiccatiIpmSolver::options() { return impl_->opt; }
+SolverStatus RiccatiIpmSolver::prepare() { return impl_->prepare(); }
+SolverStatus RiccatiIpmSolver::feedback(const Eigen::Ref<const Eigen::VectorXd>& x0) {
+  return impl_->feedback(x0);
+}
+
+bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
+  Impl& I = *impl_;
+  if (I.prob.check() != ProblemCheck::Ok || !I.setup()) return false;
+  if (!I.have_guess) I.coldStart();
+  if (!I.evaluate(I.cur, I.ev, true)) return false;
+  if (!I.have_guess) {
+    I.initSlacks(false, mu);
+    I.have_guess = true;
+  }
+  I.mu = mu;
+  I.condense(mu);
+  if (!I.backward(0.0)) return false;
+  const Eigen::VectorXd dx0 = I.prob.x0 - I.cur[0].x;
+  I.forward(dx0);
+  const int N = I.N, nx = I.nx;
+  out = NewtonSystemDump{};
+  out.dx0 = dx0;
+  for (int k = 0; k <= N; ++k) {
+    const auto& w = I.wk[k];
+    const auto& e = I.ev[k];
+    out.H.push_back(w.H);
+    out.h.push_back(w.h);
+    if (k < N) {
+      out.A.push_back(e.BA.rightCols(nx));
+      out.B.push_back(e.BA.leftCols(w.nu));
+      out.b.push_back(w.b);
+    }
+    out.Cx.push_back(e.C.topRows(w.nc).rightCols(nx));
+    out.Cu.push_back(e.C.topRows(w.nc).leftCols(w.nu));
+    out.c.push_back(e.c.head(w.nc));
+    out.dx.push_back(w.dx);
+    out.du.push_back(w.du);
+    out.lam.push_back(w.lamN);
+    out.mu.push_back(w.muN.head(w.nc));
+  }
+  return true;
+}
+
+// -----------------------------------------------------------------------------------------
+const char* toString(SolverStatus s) {
+  switch (s) {
+    case SolverStatus::Solved:
+      return "solved";
+    case SolverStatus::MaxIterations:
+      return "max iterations";
+    case SolverStatus::TimeLimit:
+      return "time limit";
+    case SolverStatus::LocalInfeasibility:
+      return "local infeasibility";
+    case SolverStatus::NumericalFailure:
+      return "numerical failure";
+    case SolverStatus::InvalidInput:
+      return "invalid input";
+  }
+  return "?";
+}
+
+}  // namespace pedi::ocp

@@ -1,0 +1,1 @@
+pedi_add_gtest(test_ocp_riccati SOURCES test_ocp_riccati.cpp)

@@ -1,0 +1,214 @@
+// Riccati IPM: model Jacobians vs finite differences, Newton step vs a dense KKT solve,
+// convergence from a cold start.
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include "ocp/ocp_test_problems.hpp"
+#include "pedi/solvers/riccati_ipm_solver.hpp"
+
+using namespace pedi::ocp;
+using namespace pedi::ocp::testing;
+
+namespace {
+
+template <class Model>
+void checkJacobians(Model& model, int N, const Eigen::VectorXd& x, const Eigen::VectorXd& u) {
+  const int nx = model.nx(), nu = model.nu();
+  const double h = 1e-6;
+  for (int k : {0, N / 3, N / 3 + 1, N - 5, N - 1, N}) {
+    const int nuk = k < N ? nu : 0;
+    Eigen::VectorXd uk = u.head(nuk);
+    auto check = [&](auto fun, int m, const char* what) {
+      if (m == 0) return;
+      Eigen::VectorXd f(m), fp(m), fm(m);
+      Eigen::MatrixXd Jx(m, nx), Ju(m, nuk), dummyx(m, nx), dummyu(m, nuk);
+      fun(x, uk, f, Jx, Ju, true);
+      for (int j = 0; j < nx + nuk; ++j) {
+        Eigen::VectorXd xp = x, xm = x, up = uk, um = uk;
+        if (j < nx)
+          xp[j] += h, xm[j] -= h;
+        else
+          up[j - nx] += h, um[j - nx] -= h;
+        fun(xp, up, fp, dummyx, dummyu, false);
+        fun(xm, um, fm, dummyx, dummyu, false);
+        const Eigen::VectorXd fd = (fp - fm) / (2 * h);
+        const Eigen::VectorXd an =
+            j < nx ? Eigen::VectorXd(Jx.col(j)) : Eigen::VectorXd(Ju.col(j - nx));
+        EXPECT_LE((fd - an).lpNorm<Eigen::Infinity>(), 1e-6 * (1.0 + an.lpNorm<Eigen::Infinity>()))
+            << what << " stage " << k << " column " << j;
+      }
+    };
+    if (k < N)
+      check([&](auto& a, auto& b, auto& f, auto& A, auto& B,
+                bool jac) { return model.dynamics(k, a, b, f, A, B, jac); },
+            nx, "dynamics");
+    check([&](auto& a, auto& b, auto& f, auto& A, auto& B,
+              bool jac) { return model.equalities(k, a, b, f, A, B, jac); },
+          model.numEqualities(k), "equalities");
+    check([&](auto& a, auto& b, auto& f, auto& A, auto& B,
+              bool jac) { return model.inequalities(k, a, b, f, A, B, jac); },
+          model.numInequalities(k), "inequalities");
+  }
+}
+
+// Dense KKT of the Newton QP: min sum 1/2 w'Hw + h'w s.t. dynamics, equalities, dx0.
+void denseKkt(const NewtonSystemDump& d, int N, int nx, int nu, std::vector<Eigen::VectorXd>& dx,
+              std::vector<Eigen::VectorXd>& du, std::vector<Eigen::VectorXd>& lam,
+              std::vector<Eigen::VectorXd>& mu) {
+  const int nw = N * (nu + nx) + nx;
+  int ncon = nx;  // initial
+  for (int k = 0; k < N; ++k) ncon += nx;
+  for (int k = 0; k <= N; ++k) ncon += d.c[k].size();
+  Eigen::MatrixXd K = Eigen::MatrixXd::Zero(nw + ncon, nw + ncon);
+  Eigen::VectorXd rhs = Eigen::VectorXd::Zero(nw + ncon);
+  auto off = [&](int k) { return k * (nu + nx); };  // stage k: [u_k; x_k]; x_N at off(N)
+  for (int k = 0; k <= N; ++k) {
+    const int n = k < N ? nu + nx : nx;
+    K.block(off(k), off(k), n, n) = d.H[k];
+    rhs.segment(off(k), n) = -d.h[k];
+  }
+  int r = nw;
+  // initial: dx_0 = dx0  -> row: -dx_0 = -dx0  (multiplier lam_0 with L term lam0'(x0 - x_0))
+  K.block(r, off(0) + nu, nx, nx) = -Eigen::MatrixXd::Identity(nx, nx);
+  rhs.segment(r, nx) = -d.dx0;
+  const int r_lam0 = r;
+  r += nx;
+  std::vector<int> r_lam(N + 1), r_mu(N + 1);
+  r_lam[0] = r_lam0;
+  for (int k = 0; k < N; ++k) {
+    // A dx + B du + b - dx_{k+1} = 0
+    K.block(r, off(k), nx, nu) = d.B[k];
+    K.block(r, off(k) + nu, nx, nx) = d.A[k];
+    const int nn = k + 1 < N ? nu : 0;
+    K.block(r, off(k + 1) + nn, nx, nx) = -Eigen::MatrixXd::Identity(nx, nx);
+    rhs.segment(r, nx) = -d.b[k];
+    r_lam[k + 1] = r;
+    r += nx;
+  }
+  for (int k = 0; k <= N; ++k) {
+    const int nc = d.c[k].size();
+    const int nuk = k < N ? nu : 0;
+    if (nc) {
+      K.block(r, off(k), nc, nuk) = d.Cu[k];
+      K.block(r, off(k) + nuk, nc, nx) = d.Cx[k];
+      rhs.segment(r, nc) = -d.c[k];
+    }
+    r_mu[k] = r;
+    r += nc;
+  }
+  K.bottomLeftCorner(ncon, nw) = K.block(nw, 0, ncon, nw);
+  K.topRightCorner(nw, ncon) = K.block(nw, 0, ncon, nw).transpose();
+  K.bottomRightCorner(ncon, ncon).setZero();
+  const Eigen::VectorXd sol = K.fullPivLu().solve(rhs);
+  EXPECT_LE((K * sol - rhs).lpNorm<Eigen::Infinity>(), 1e-8 * (1 + rhs.lpNorm<Eigen::Infinity>()));
+  dx.resize(N + 1), du.resize(N), lam.resize(N + 1), mu.resize(N + 1);
+  for (int k = 0; k <= N; ++k) {
+    const int nuk = k < N ? nu : 0;
+    if (k < N) du[k] = sol.segment(off(k), nu);
+    dx[k] = sol.segment(off(k) + nuk, nx);
+    lam[k] = sol.segment(r_lam[k], nx);
+    mu[k] = sol.segment(r_mu[k], d.c[k].size());
+  }
+  // sign: the rows above are written as +constraint, so the Lagrangian multipliers are sol
+  // for the dynamics (F - x_{k+1}) and equalities; the initial row -x_0 matches lam0'(x0 - x_0).
+}
+
+template <class Model>
+void checkNewtonStep(OcpProblem& p, bool multipliers) {
+  RiccatiIpmSolver solver(p);
+  // perturb the guess so that the defects and all residuals are non-trivial
+  OcpSolution guess(p);
+  std::srand(3);
+  for (int k = 0; k <= p.N(); ++k) {
+    guess.x[k] = p.x0 + 0.01 * Eigen::VectorXd::Random(p.nx());
+    if (k < p.N()) guess.u[k] = p.cost[k].u_ref + 0.1 * Eigen::VectorXd::Random(p.nu());
+  }
+  solver.setInitialGuess(guess);
+  NewtonSystemDump d;
+  ASSERT_TRUE(solver.debugNewtonStep(0.1, d));
+  std::vector<Eigen::VectorXd> dx, du, lam, mu;
+  denseKkt(d, p.N(), p.nx(), p.nu(), dx, du, lam, mu);
+  double scale = 1.0;
+  for (int k = 0; k <= p.N(); ++k) scale = std::max(scale, dx[k].lpNorm<Eigen::Infinity>());
+  for (int k = 0; k <= p.N(); ++k) {
+    EXPECT_LE((dx[k] - d.dx[k]).lpNorm<Eigen::Infinity>(), 1e-9 * scale) << "dx stage " << k;
+    if (k < p.N()) {
+      EXPECT_LE((du[k] - d.du[k]).lpNorm<Eigen::Infinity>(), 1e-9 * scale) << "du stage " << k;
+    }
+  }
+  if (!multipliers) return;
+  double lscale = 1.0;
+  for (int k = 0; k <= p.N(); ++k) lscale = std::max(lscale, lam[k].lpNorm<Eigen::Infinity>());
+  for (int k = 0; k <= p.N(); ++k) {
+    EXPECT_LE((lam[k] - d.lam[k]).lpNorm<Eigen::Infinity>(), 1e-9 * lscale) << "lam stage " << k;
+    if (mu[k].size()) {
+      EXPECT_LE((mu[k] - d.mu[k]).lpNorm<Eigen::Infinity>(), 1e-9 * lscale) << "mu stage " << k;
+    }
+  }
+}
+
+}  // namespace
+
+TEST(OcpModels, WheeledPlanarJacobiansMatchFiniteDifferences) {
+  const int N = 30;
+  WheeledPlanarModel m(N);
+  Eigen::VectorXd x(10), u(5);
+  x << 0.1, 0.5, 0.05, 0.02, 0.1, 0.3, -0.1, 0.2, 0.25, 0.05;
+  u << 3.0, 90.0, 0.5, 4.0, 100.0;
+  checkJacobians(m, N, x, u);
+}
+
+TEST(OcpModels, MassChainJacobiansMatchFiniteDifferences) {
+  const int N = 25;
+  MassChainModel m(N);
+  Eigen::VectorXd x = MassChainModel::initialState();
+  x += 0.05 * Eigen::VectorXd::Random(28);
+  Eigen::VectorXd u = Eigen::VectorXd::Random(14) * 5.0;
+  checkJacobians(m, N, x, u);
+}
+
+TEST(RiccatiIpm, NewtonStepEqualsDenseKktWheeled) {
+  OcpProblem p = WheeledPlanarModel::makeProblem(30);
+  // the waypoint / terminal state-only equalities make the multipliers unique too
+  checkNewtonStep<WheeledPlanarModel>(p, true);
+}
+
+TEST(RiccatiIpm, NewtonStepEqualsDenseKktChain) {
+  OcpProblem p = MassChainModel::makeProblem(12);
+  checkNewtonStep<MassChainModel>(p, true);
+}
+
+TEST(RiccatiIpm, ColdStartConvergesWheeled) {
+  OcpProblem p = WheeledPlanarModel::makeProblem(30);
+  RiccatiIpmSolver solver(p);
+  const SolverStatus s = solver.solve();
+  const auto& st = solver.stats();
+  EXPECT_EQ(s, SolverStatus::Solved)
+      << toString(s) << " it " << st.iterations << " pr " << st.primal_residual << " du "
+      << st.dual_residual << " co " << st.complementarity;
+  std::printf("wheeled: %d iterations, obj %.8g, %.3f ms\n", st.iterations, st.objective,
+              1e3 * st.solve_time_s);
+}
+
+TEST(RiccatiIpm, ColdStartConvergesChain) {
+  OcpProblem p = MassChainModel::makeProblem(25);
+  RiccatiIpmSolver solver(p);
+  const SolverStatus s = solver.solve();
+  const auto& st = solver.stats();
+  EXPECT_EQ(s, SolverStatus::Solved)
+      << toString(s) << " it " << st.iterations << " pr " << st.primal_residual << " du "
+      << st.dual_residual << " co " << st.complementarity;
+  std::printf("chain: %d iterations, obj %.8g, %.3f ms\n", st.iterations, st.objective,
+              1e3 * st.solve_time_s);
+}
+
+TEST(RiccatiIpmDebug, Verbose) {
+  if (!std::getenv("PEDI_OCP_VERBOSE")) GTEST_SKIP();
+  OcpProblem p = std::getenv("PEDI_CHAIN") ? MassChainModel::makeProblem(25)
+                                           : WheeledPlanarModel::makeProblem(30);
+  RiccatiIpmSolver::Options o;
+  o.print_level = std::getenv("PEDI_PL") ? 2 : 1;
+  RiccatiIpmSolver solver(p, o);
+  solver.solve();
+}
