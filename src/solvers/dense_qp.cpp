@@ -409,6 +409,15 @@ void DenseQpSolver::finish(const DenseQpData& d, QpStatus status) {
     num_warm_ = 0;
     return;
   }
+  if (status == QpStatus::Solved) {
+    // Active bounds hold exactly (e.g. a variable fixed by lb == ub reads as that value).
+    for (int k = 0; k < q_; ++k) {
+      const int id = active_[static_cast<std::size_t>(k)];
+      if (id < 2 * n_ineq_) continue;
+      const int j = id / 2 - n_ineq_;
+      x_[j] = (id & 1) ? d.ub[j] : d.lb[j];
+    }
+  }
   result_.z = x_;
   result_.y.setZero();
   result_.mu.setZero();

@@ -1,0 +1,308 @@
+#include "pedi/wbc/wbc.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <vector>
+
+#include "pedi/rbd/algorithms.hpp"
+#include "pedi/rbd/robot_model.hpp"
+
+namespace pedi {
+
+namespace {
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr int kRowsPerWheel = 5;  // 4 pyramid faces + the normal-force range
+
+bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
+}  // namespace
+
+const char* toString(WbcStatus status) {
+  switch (status) {
+    case WbcStatus::Ok:
+      return "Ok";
+    case WbcStatus::InvalidInput:
+      return "InvalidInput";
+    case WbcStatus::QpFailed:
+      return "QpFailed";
+  }
+  return "Unknown";
+}
+
+struct Wbc::Impl {
+  Impl(const rbd::RobotModel& m, const WbcConfig& c)
+      : model(m),
+        cfg((c.validate(), c)),
+        data(m),
+        wheels{rbd::WheelContact(m, c.wheel_frames[0], c.wheel_radius_m),
+               rbd::WheelContact(m, c.wheel_frames[1], c.wheel_radius_m)},
+        nv(m.nv()),
+        nj(m.numJoints()),
+        n(nv + nj + 6),
+        n_eq(nv),
+        n_ineq(2 * kRowsPerWheel),
+        qp(n, n_eq, n_ineq),
+        solver(n, n_eq, n_ineq) {
+    if (nv != 6 + nj) {
+      throw std::invalid_argument(
+          "Wbc: the model must have a free-flyer root and one dof per joint");
+    }
+    base_frame = model.frameId(cfg.base_frame);  // throws naming an unknown frame
+    base_body = model.frames()[static_cast<std::size_t>(base_frame)].body;
+    if (base_body != 0) {
+      throw std::invalid_argument("Wbc: base_frame '" + cfg.base_frame +
+                                  "' is not on the floating root body");
+    }
+    tau_dof.resize(static_cast<std::size_t>(nj));
+    tau_limit.resize(nj);
+    for (int j = 0; j < nj; ++j) {
+      const rbd::Joint& jt = model.joints()[static_cast<std::size_t>(j)];
+      tau_dof[static_cast<std::size_t>(j)] = jt.idx_v;
+      tau_limit[j] = cfg.torque_limit_scale * jt.effort_limit;
+    }
+    solver.settings().max_iterations = cfg.qp_max_iterations;
+    solver.settings().warm_start = cfg.qp_warm_start;
+    J_base.setZero(6, nv);
+    J_torso.setZero(3, nv);
+    J_scaled.setZero(3, nv);
+    for (auto& J : J_contact) J.setZero(3, nv);
+    residual.setZero(nv);
+    cmd.tau.setZero(nj);
+    cmd.qdd.setZero(nv);
+    // Constant parts of the QP: the torque selection in the dynamics and the bounds on tau.
+    qp.A_eq.setZero();
+    for (int j = 0; j < nj; ++j) qp.A_eq(tau_dof[static_cast<std::size_t>(j)], nv + j) = -1.0;
+    qp.lb.setConstant(-kInf);
+    qp.ub.setConstant(kInf);
+    qp.lb.segment(nv, nj) = -tau_limit;
+    qp.ub.segment(nv, nj) = tau_limit;
+    for (auto& R : frames) R.setIdentity();
+  }
+
+  bool validInput(const WbcState& s, const WbcReference& r) const {
+    if (s.q.size() != model.nq() || s.v.size() != nv) return false;
+    if (!s.q.allFinite() || !s.v.allFinite()) return false;
+    const double qn = s.q.segment<4>(3).norm();
+    if (!(std::abs(qn - 1.0) < 1e-2)) return false;
+    if (!finite3(r.torso_position) || !finite3(r.torso_velocity) ||
+        !finite3(r.torso_acceleration) || !r.torso_rotation.allFinite() ||
+        !finite3(r.torso_angular_velocity) || !finite3(r.torso_angular_acceleration)) {
+      return false;
+    }
+    const Eigen::Matrix3d RtR = r.torso_rotation.transpose() * r.torso_rotation;
+    if ((RtR - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() > 1e-6 ||
+        r.torso_rotation.determinant() < 0.0) {
+      return false;
+    }
+    for (const auto& w : r.wheels) {
+      if (w.mode != ContactMode::Ground && w.mode != ContactMode::Object &&
+          w.mode != ContactMode::Swing) {
+        return false;
+      }
+      if (!finite3(w.position) || !finite3(w.velocity) || !finite3(w.acceleration) ||
+          !finite3(w.force) || !finite3(w.terrain_normal) || !finite3(w.surface_velocity) ||
+          !finite3(w.surface_acceleration)) {
+        return false;
+      }
+      if (!(w.terrain_normal.norm() > 0.5 && w.terrain_normal.norm() < 2.0)) return false;
+    }
+    return true;
+  }
+
+  // Adds |J qdd + jdotv - a_des|^2_W to the q-block of the cost.
+  void addTask(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Vector3d& jdotv,
+               const Eigen::Vector3d& a_des, const Eigen::Vector3d& W) {
+    const Eigen::Vector3d b = jdotv - a_des;
+    J_scaled.noalias() = W.asDiagonal() * J;
+    qp.H.topLeftCorner(nv, nv).noalias() += J.transpose() * J_scaled;
+    qp.g.head(nv).noalias() += J_scaled.transpose() * b;
+  }
+
+  void fallback(const WbcState& s, WbcStatus status) {
+    cmd.status = status;
+    cmd.fallback = true;
+    const bool v_ok = s.v.size() == nv;
+    for (int j = 0; j < nj; ++j) {
+      const double qd = v_ok ? s.v[tau_dof[static_cast<std::size_t>(j)]] : 0.0;
+      const double t = std::isfinite(qd) ? -cfg.fallback_joint_damping * qd : 0.0;
+      cmd.tau[j] = std::clamp(t, -tau_limit[j], tau_limit[j]);
+    }
+    cmd.qdd.setZero();
+    for (auto& f : cmd.force) f.setZero();
+    cmd.dynamics_residual = 0.0;
+  }
+
+  const WbcCommand& solve(const WbcState& s, const WbcReference& r) {
+    cmd.qp_iterations = 0;
+    if (!validInput(s, r)) {
+      cmd.qp_status = QpStatus::InvalidInput;
+      fallback(s, WbcStatus::InvalidInput);
+      return cmd;
+    }
+    rbd::update(model, data, s.q, s.v);
+
+    // ---- kinematics of the tasks ----
+    const rbd::Placement X = rbd::framePlacement(model, data, base_frame);
+    const Eigen::Vector3d p_torso = X.act(cfg.torso_point_in_base);
+    rbd::pointJacobian(model, data, base_body, p_torso, J_torso);
+    const Eigen::Vector3d jdotv_torso =
+        rbd::pointClassicalAcceleration(model, data, base_body, p_torso);
+    const Eigen::Vector3d v_torso = J_torso * s.v;
+    rbd::frameJacobian(model, data, base_frame, J_base);
+    const Eigen::Vector3d jdotv_rot =
+        rbd::frameClassicalAcceleration(model, data, base_frame).tail<3>();
+    const Eigen::Vector3d omega = J_base.bottomRows<3>() * s.v;
+
+    // ---- cost ----
+    qp.H.setZero();
+    qp.g.setZero();
+    qp.H.diagonal().head(nv).setConstant(cfg.w_joint_acceleration);
+    qp.H.diagonal().segment(nv, nj).setConstant(cfg.w_torque);
+
+    const Eigen::Vector3d a_torso = r.torso_acceleration +
+                                    cfg.kp_torso_position.cwiseProduct(r.torso_position - p_torso) +
+                                    cfg.kd_torso_position.cwiseProduct(r.torso_velocity - v_torso);
+    addTask(J_torso, jdotv_torso, a_torso, cfg.w_torso_position);
+
+    const Eigen::AngleAxisd err(r.torso_rotation * X.R.transpose());
+    const Eigen::Vector3d e_rot = err.angle() * err.axis();
+    const Eigen::Vector3d alpha =
+        r.torso_angular_acceleration + cfg.kp_torso_orientation.cwiseProduct(e_rot) +
+        cfg.kd_torso_orientation.cwiseProduct(r.torso_angular_velocity - omega);
+    addTask(J_base.bottomRows<3>(), jdotv_rot, alpha, cfg.w_torso_orientation);
+
+    qp.b_eq = -data.nle;
+    qp.A_eq.topLeftCorner(nv, nv) = data.M;
+    for (int i = 0; i < 2; ++i) {
+      const WbcWheelReference& wr = r.wheels[static_cast<std::size_t>(i)];
+      rbd::WheelContact& wc = wheels[static_cast<std::size_t>(i)];
+      const Eigen::Vector3d nrm = wr.terrain_normal.normalized();
+      wc.compute(model, data, nrm);
+      J_contact[static_cast<std::size_t>(i)] = wc.J_point;
+      const bool stance = wr.mode != ContactMode::Swing;
+      const int col = nv + nj + 3 * i;
+
+      if (wr.track_position) {
+        const Eigen::Vector3d v_w = wc.J_centre * s.v;
+        const Eigen::Vector3d a_w = wr.acceleration +
+                                    cfg.kp_wheel_position.cwiseProduct(wr.position - wc.centre_W) +
+                                    cfg.kd_wheel_position.cwiseProduct(wr.velocity - v_w);
+        addTask(wc.J_centre, wc.jdotv_centre, a_w,
+                stance ? cfg.w_wheel_position : cfg.w_wheel_position_swing);
+      }
+      if (stance) {
+        const Eigen::Vector3d v_c = wc.J_point * s.v;
+        const Eigen::Vector3d a_c = wr.surface_acceleration -
+                                    cfg.kd_contact_velocity.cwiseProduct(v_c - wr.surface_velocity);
+        addTask(wc.J_point, wc.jdotv_point, a_c, cfg.w_contact_velocity);
+      }
+
+      // GRF tracking.
+      qp.H.diagonal().segment<3>(col) = cfg.w_force;
+      qp.g.segment<3>(col) = -cfg.w_force.cwiseProduct(wr.force);
+      // Dynamics: - J_c^T lambda.
+      qp.A_eq.block(0, col, nv, 3) = -wc.J_point.transpose();
+
+      // Friction pyramid in the terrain-aligned contact frame (t1 rolling, t2 lateral, n).
+      Eigen::Matrix3d& F = frames[static_cast<std::size_t>(i)];
+      Eigen::Vector3d t1 = wc.R_contact.col(0);
+      t1 = (t1 - t1.dot(nrm) * nrm).normalized();
+      F.col(0) = t1;
+      F.col(1) = nrm.cross(t1);
+      F.col(2) = nrm;
+      const int row = kRowsPerWheel * i;
+      qp.C.middleRows(row, kRowsPerWheel).setZero();
+      if (stance) {
+        const double mu0 =
+            wr.mode == ContactMode::Object ? cfg.friction_object : cfg.friction_ground;
+        const double mu = cfg.friction_pyramid_inscribed ? mu0 / std::sqrt(2.0) : mu0;
+        for (int k = 0; k < 2; ++k) {
+          const Eigen::Vector3d t = F.col(k);
+          qp.C.block<1, 3>(row + 2 * k, col) = (t - mu * nrm).transpose();
+          qp.l[row + 2 * k] = -kInf;
+          qp.u[row + 2 * k] = 0.0;
+          qp.C.block<1, 3>(row + 2 * k + 1, col) = (t + mu * nrm).transpose();
+          qp.l[row + 2 * k + 1] = 0.0;
+          qp.u[row + 2 * k + 1] = kInf;
+        }
+        qp.C.block<1, 3>(row + 4, col) = nrm.transpose();
+        qp.l[row + 4] = cfg.normal_force_min_N;
+        qp.u[row + 4] = cfg.normal_force_max_N;
+        qp.lb.segment<3>(col).setConstant(-kInf);
+        qp.ub.segment<3>(col).setConstant(kInf);
+      } else {
+        qp.l.segment(row, kRowsPerWheel).setConstant(-kInf);
+        qp.u.segment(row, kRowsPerWheel).setConstant(kInf);
+        qp.lb.segment<3>(col).setZero();
+        qp.ub.segment<3>(col).setZero();
+      }
+    }
+
+    const DenseQpResult& res = solver.solve(qp);
+    cmd.qp_status = res.status;
+    cmd.qp_iterations = res.iterations;
+    if (res.status != QpStatus::Solved) {
+      fallback(s, WbcStatus::QpFailed);
+      return cmd;
+    }
+    cmd.status = WbcStatus::Ok;
+    cmd.fallback = false;
+    cmd.qdd = res.z.head(nv);
+    cmd.tau = res.z.segment(nv, nj);
+    for (int i = 0; i < 2; ++i)
+      cmd.force[static_cast<std::size_t>(i)] = res.z.segment<3>(nv + nj + 3 * i);
+    residual.noalias() = data.M * cmd.qdd;
+    residual += data.nle;
+    for (int j = 0; j < nj; ++j) residual[tau_dof[static_cast<std::size_t>(j)]] -= cmd.tau[j];
+    for (int i = 0; i < 2; ++i) {
+      residual.noalias() -= J_contact[static_cast<std::size_t>(i)].transpose() *
+                            cmd.force[static_cast<std::size_t>(i)];
+    }
+    cmd.dynamics_residual = residual.lpNorm<Eigen::Infinity>();
+    return cmd;
+  }
+
+  const rbd::RobotModel& model;
+  WbcConfig cfg;
+  rbd::RobotData data;
+  std::array<rbd::WheelContact, 2> wheels;
+  int nv, nj, n, n_eq, n_ineq;
+  int base_frame = -1, base_body = 0;
+  std::vector<int> tau_dof;
+  Eigen::VectorXd tau_limit;
+  Eigen::MatrixXd J_base, J_torso, J_scaled;
+  std::array<Eigen::MatrixXd, 2> J_contact;
+  std::array<Eigen::Matrix3d, 2> frames;
+  Eigen::VectorXd residual;
+  DenseQpData qp;
+  DenseQpSolver solver;
+  WbcCommand cmd;
+};
+
+Wbc::Wbc(const rbd::RobotModel& model, const WbcConfig& config)
+    : impl_(std::make_unique<Impl>(model, config)) {}
+Wbc::~Wbc() = default;
+
+const WbcCommand& Wbc::solve(const WbcState& state, const WbcReference& reference) {
+  return impl_->solve(state, reference);
+}
+const WbcCommand& Wbc::command() const { return impl_->cmd; }
+const WbcConfig& Wbc::config() const { return impl_->cfg; }
+int Wbc::nv() const { return impl_->nv; }
+int Wbc::numJoints() const { return impl_->nj; }
+int Wbc::qpVariables() const { return impl_->n; }
+int Wbc::qpEqualities() const { return impl_->n_eq; }
+int Wbc::qpInequalities() const { return impl_->n_ineq; }
+const DenseQpData& Wbc::lastQp() const { return impl_->qp; }
+const Eigen::VectorXd& Wbc::torqueLimits() const { return impl_->tau_limit; }
+const Eigen::MatrixXd& Wbc::contactJacobian(int wheel) const {
+  return impl_->J_contact[static_cast<std::size_t>(wheel == 0 ? 0 : 1)];
+}
+const Eigen::Matrix3d& Wbc::contactFrame(int wheel) const {
+  return impl_->frames[static_cast<std::size_t>(wheel == 0 ? 0 : 1)];
+}
+void Wbc::resetWarmStart() { impl_->solver.resetWarmStart(); }
+
+}  // namespace pedi
