@@ -59,6 +59,7 @@ class GeneratedModel {
     check(x, u);
     Accel out;
     Traits::qdd(x.data(), u.data(), p_, out.data());
+    checkResult(out.data(), kNq);
     return out;
   }
   /// qdd and its exact Jacobians.
@@ -67,6 +68,7 @@ class GeneratedModel {
                     InputJacobian& du) const {
     check(x, u);
     Traits::qddJac(x.data(), u.data(), p_, qdd.data(), dx.data(), du.data());
+    checkResult(qdd.data(), kNq);
   }
   /// Semi-implicit Euler step (paper eq. 16).
   State step(const Eigen::Ref<const Eigen::VectorXd>& x, const Eigen::Ref<const Eigen::VectorXd>& u,
@@ -75,6 +77,7 @@ class GeneratedModel {
     checkDt(dt);
     State out;
     Traits::step(x.data(), u.data(), p_, dt, out.data());
+    checkResult(out.data(), kNx);
     return out;
   }
   /// Step with A = dx+/dx and B = dx+/du.
@@ -84,6 +87,7 @@ class GeneratedModel {
     check(x, u);
     checkDt(dt);
     Traits::stepJac(x.data(), u.data(), p_, dt, x_next.data(), A.data(), B.data());
+    checkResult(x_next.data(), kNx);
   }
 
  protected:
@@ -93,6 +97,15 @@ class GeneratedModel {
     detail::requireSize(u, kNu, Traits::kName, "input u");
     detail::requireFinite(x.data(), kNx, Traits::kName, "x");
     detail::requireFinite(u.data(), kNu, Traits::kName, "u");
+  }
+  /// Finite inputs give a non-finite result only where the leg geometry is singular.
+  static void checkResult(const double* v, int n) {
+    for (int i = 0; i < n; ++i)
+      if (!std::isfinite(v[i]))
+        throw std::domain_error(std::string(Traits::kName) +
+                                ": non-finite result; the state is outside the model's domain "
+                                "(a wheel centre within |delta| of its hip-roll axis, or pitch at "
+                                "+-90 deg where the Euler rates are singular)");
   }
   static void checkDt(double dt) {
     if (!std::isfinite(dt) || dt <= 0.0)

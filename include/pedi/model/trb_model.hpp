@@ -75,8 +75,9 @@ using Trbo1dModel = WheeledModel<Trbo1dTraits, &generated::trbo1d_contact_kinema
 using SagittalTrboModel = GeneratedModel<SagittalTraits>;
 using FrontalTrboModel = GeneratedModel<FrontalTraits>;
 
-/// A TRB state standing still on flat ground: torso COM at the stance height given by the
-/// params' geometry (wheels directly below the hip-roll axis offset by delta), zero rates.
+/// A balanced TRB state standing still on flat ground: the legs at their stance geometry
+/// (TrbParams::wheel_centre_stance_B), the torso pitched so that its COM is directly above the
+/// mean wheel centre, wheels touching z = 0, zero rates.
 Eigen::Matrix<double, trb::kNx, 1> trbStandingState(
     const TrbParams& p, double yaw_rad = 0.0,
     const Eigen::Vector2d& xy_world = Eigen::Vector2d::Zero());

@@ -1,0 +1,1 @@
+pedi_add_example(trb_rollout SOURCES main.cpp)
