@@ -30,14 +30,13 @@ inline Vector6d forceCross(const Vector6d& a, const Vector6d& f) {
   return out;
 }
 
-// Spatial inertia (mass m, COM c in W, inertia Ic about the COM in W axes) times a motion.
-inline Vector6d inertiaTimes(double m, const Eigen::Vector3d& c, const Eigen::Matrix3d& Ic,
-                             const Vector6d& mv) {
+// Spatial inertia in compact world form times a motion [v; w]:
+// [m v - h x w; h x v + I w].
+inline Vector6d inertiaTimes(const WorldInertia& Y, const Vector6d& mv) {
   Vector6d out;
-  const Eigen::Vector3d w = mv.tail<3>();
-  const Eigen::Vector3d h = m * (mv.head<3>() + w.cross(c));
-  out.head<3>() = h;
-  out.tail<3>() = Ic * w + c.cross(h);
+  const Eigen::Vector3d v = mv.head<3>(), w = mv.tail<3>();
+  out.head<3>() = Y.m * v - Y.h.cross(w);
+  out.tail<3>() = Y.h.cross(v) + Y.I * w;
   return out;
 }
 
@@ -88,7 +87,8 @@ void forwardKinematics(const RobotModel& model, RobotData& data,
     const double qi = q(b.idx_q);
     const double vi = v(b.idx_v);
     Placement& X = data.oMb[i];
-    const Eigen::Matrix3d Rp = P.R * b.placement.R;
+    const Eigen::Matrix3d Rp =
+        b.placement_rotation_identity ? P.R : Eigen::Matrix3d(P.R * b.placement.R);
     const Eigen::Vector3d pj = P.act(b.placement.p);
     Vector6d Si;
     if (b.type == JointType::kPrismatic) {
@@ -98,9 +98,21 @@ void forwardKinematics(const RobotModel& model, RobotData& data,
       Si.head<3>() = a;
       Si.tail<3>().setZero();
     } else {
-      X.R = Rp * axisRotation(b.axis, qi);
+      Eigen::Vector3d a;
+      if (b.axis_index >= 0) {
+        // Rotation about a signed basis axis: two columns mix, one is kept.
+        const int k = b.axis_index, k1 = (k + 1) % 3, k2 = (k + 2) % 3;
+        const double th = b.axis_sign * qi;
+        const double c = std::cos(th), sn = std::sin(th);
+        a = b.axis_sign * Rp.col(k);
+        X.R.col(k) = Rp.col(k);
+        X.R.col(k1) = c * Rp.col(k1) + sn * Rp.col(k2);
+        X.R.col(k2) = c * Rp.col(k2) - sn * Rp.col(k1);
+      } else {
+        X.R = Rp * axisRotation(b.axis, qi);
+        a = Rp * b.axis;  // = X.R * axis
+      }
       X.p = pj;
-      const Eigen::Vector3d a = Rp * b.axis;  // = X.R * axis
       Si.head<3>() = X.p.cross(a);
       Si.tail<3>() = a;
     }
@@ -112,8 +124,15 @@ void forwardKinematics(const RobotModel& model, RobotData& data,
   for (int i = 0; i < nb; ++i) {
     const Placement& X = data.oMb[i];
     const Inertial& in = bodies[i].inertial;
-    data.com_W[i] = X.act(in.com);
-    data.inertia_W[i] = X.R * in.inertia * X.R.transpose();
+    const Eigen::Vector3d c = X.act(in.com);
+    data.com_W[i] = c;
+    WorldInertia& Y = data.inertia_O[i];
+    Y.m = in.mass;
+    Y.h = in.mass * c;
+    // Parallel-axis theorem: I_O = R I_c R^T + m (|c|^2 1 - c c^T).
+    Y.I.noalias() = X.R * in.inertia * X.R.transpose();
+    Y.I.noalias() -= in.mass * c * c.transpose();
+    Y.I.diagonal().array() += in.mass * c.squaredNorm();
   }
   data.kinematics_valid = true;
 }
@@ -121,22 +140,19 @@ void forwardKinematics(const RobotModel& model, RobotData& data,
 void crba(const RobotModel& model, RobotData& data) {
   const auto& bodies = model.bodies();
   const int nb = static_cast<int>(bodies.size());
-  for (int i = 0; i < nb; ++i) {
-    const double m = bodies[i].inertial.mass;
-    const Eigen::Vector3d& c = data.com_W[i];
-    const Eigen::Matrix3d C = skew(c);
-    Matrix6d& Y = data.Ycrb[i];
-    Y.block<3, 3>(0, 0) = m * Eigen::Matrix3d::Identity();
-    Y.block<3, 3>(0, 3) = -m * C;
-    Y.block<3, 3>(3, 0) = m * C;
-    Y.block<3, 3>(3, 3) = data.inertia_W[i] - m * C * C;
+  for (int i = 0; i < nb; ++i) data.Ycrb[i] = data.inertia_O[i];
+  for (int i = nb - 1; i > 0; --i) {
+    WorldInertia& P = data.Ycrb[bodies[i].parent];
+    const WorldInertia& C = data.Ycrb[i];
+    P.m += C.m;
+    P.h += C.h;
+    P.I += C.I;
   }
-  for (int i = nb - 1; i > 0; --i) data.Ycrb[bodies[i].parent] += data.Ycrb[i];
   const auto& dof_parent = model.dofParent();
   const auto& dof_body = model.dofBody();
   const int nv = model.nv();
   for (int k = nv - 1; k >= 0; --k) {
-    const Vector6d F = data.Ycrb[dof_body[k]] * data.S.col(k);
+    const Vector6d F = inertiaTimes(data.Ycrb[dof_body[k]], data.S.col(k));
     for (int j = k; j >= 0; j = dof_parent[j]) {
       const double mjk = data.S.col(j).dot(F);
       data.M(j, k) = mjk;
@@ -153,11 +169,9 @@ void nonLinearEffects(const RobotModel& model, RobotData& data) {
   ag.head<3>() = -model.gravity;
   ag.tail<3>().setZero();
   for (int i = 0; i < nb; ++i) {
-    const double m = bodies[i].inertial.mass;
-    const Vector6d a = data.acc_bias[i] + ag;
+    const WorldInertia& Y = data.inertia_O[i];
     const Vector6d& V = data.vel[i];
-    data.force[i] = inertiaTimes(m, data.com_W[i], data.inertia_W[i], a) +
-                    forceCross(V, inertiaTimes(m, data.com_W[i], data.inertia_W[i], V));
+    data.force[i] = inertiaTimes(Y, data.acc_bias[i] + ag) + forceCross(V, inertiaTimes(Y, V));
   }
   for (int i = nb - 1; i > 0; --i) data.force[bodies[i].parent] += data.force[i];
   data.nle.head<6>() = data.S.leftCols<6>().transpose() * data.force[0];
@@ -190,8 +204,11 @@ Vector6d frameVelocity(const RobotModel& model, const RobotData& data, int frame
 namespace {
 template <class Derived>
 void bodyJacobianAt(const RobotModel& model, const RobotData& data, int body,
-                    const Eigen::Vector3d& x, Eigen::MatrixBase<Derived>& J, bool angular) {
-  J.setZero();
+                    const Eigen::Vector3d& x, Eigen::MatrixBase<Derived>& J, bool angular,
+                    bool zero = true) {
+  // Only the columns of the body's ancestor dofs are non-zero; `zero` = false leaves the other
+  // columns as they are (callers that sized J with zeros once).
+  if (zero) J.setZero();
   const Body& b = model.bodies()[body];
   const auto& dof_parent = model.dofParent();
   for (int k = b.idx_v + b.nv - 1; k >= 0; k = dof_parent[k]) {
@@ -278,8 +295,8 @@ void WheelContact::compute(const RobotModel& model, const RobotData& data,
   R_contact.col(2) = z;
   point_W = centre_W - radius * z;
 
-  pointJacobian(model, data, body, centre_W, J_centre);
-  pointJacobian(model, data, body, point_W, J_point);
+  bodyJacobianAt(model, data, body, centre_W, J_centre, false, false);
+  bodyJacobianAt(model, data, body, point_W, J_point, false, false);
   jdotv_centre = pointClassicalAcceleration(model, data, body, centre_W);
 
   // d/dt (v_c) with v_c = v_w - r w x z:  a_w - r wdot x z - r w x zdot  (at vdot = 0).

@@ -159,6 +159,13 @@ class UrdfBuilder {
       const std::string why = inertiaProblem(body.inertial.inertia, true);
       if (!why.empty())
         throw std::invalid_argument("URDF: merged inertia of body '" + body.name + "' " + why);
+      body.placement_rotation_identity = body.placement.R == Eigen::Matrix3d::Identity();
+      for (int k = 0; k < 3; ++k)
+        if (std::abs(body.axis(k)) == 1.0 && body.axis((k + 1) % 3) == 0.0 &&
+            body.axis((k + 2) % 3) == 0.0) {
+          body.axis_index = k;
+          body.axis_sign = body.axis(k);
+        }
       if (b == 0) continue;
       body.idx_q = nq;
       body.idx_v = nv;
@@ -439,12 +446,12 @@ RobotData::RobotData(const RobotModel& model)
       oMb(model.bodies().size()),
       vel(model.bodies().size(), Vector6d::Zero()),
       acc_bias(model.bodies().size(), Vector6d::Zero()),
-      Ycrb(model.bodies().size(), Matrix6d::Zero()),
+      inertia_O(model.bodies().size()),
+      Ycrb(model.bodies().size()),
       S(Matrix6Xd::Zero(6, model.nv())),
       M(Eigen::MatrixXd::Zero(model.nv(), model.nv())),
       nle(Eigen::VectorXd::Zero(model.nv())),
       force(model.bodies().size(), Vector6d::Zero()),
-      com_W(model.bodies().size(), Eigen::Vector3d::Zero()),
-      inertia_W(model.bodies().size(), Eigen::Matrix3d::Zero()) {}
+      com_W(model.bodies().size(), Eigen::Vector3d::Zero()) {}
 
 }  // namespace pedi::rbd

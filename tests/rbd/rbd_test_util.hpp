@@ -42,6 +42,7 @@ struct RandomTreeOptions {
   int max_depth = 6;
   bool allow_fixed = true;
   bool allow_prismatic = true;
+  bool chain = false;  ///< each link's parent is the previous link (depth = num_links - 1)
   /// Write each inertia diagonal in a rotated inertial frame (random rpy) instead of as a full
   /// tensor; the same set of physical inertias, in the form MuJoCo compiles without its
   /// limited-precision eigendecomposition.
@@ -78,8 +79,8 @@ inline std::string randomUrdf(std::mt19937& rng, const RandomTreeOptions& opt = 
   for (int i = 1; i < opt.num_links; ++i) {
     int parent;
     do {
-      parent = std::uniform_int_distribution<int>(0, i - 1)(rng);
-    } while (depth[parent] >= opt.max_depth);
+      parent = opt.chain ? i - 1 : std::uniform_int_distribution<int>(0, i - 1)(rng);
+    } while (!opt.chain && depth[parent] >= opt.max_depth);
     depth.push_back(depth[parent] + 1);
     const double t = 0.5 * (u(rng) + 1.0);
     std::string type = t < 0.35  ? "revolute"

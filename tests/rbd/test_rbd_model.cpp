@@ -90,7 +90,7 @@ TEST(RbdModel, Tron1ZeroPoseGeometryMatchesFacts) {
   }
   // Whole-robot COM at q = 0 (FACTS: (-0.0016, 0.0001, -0.339)).
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
-  for (int b = 0; b < m.numBodies(); ++b) c += m.bodies()[b].inertial.mass * d.com_W[b];
+  for (int b = 0; b < m.numBodies(); ++b) c += d.inertia_O[b].h;
   c /= m.totalMass();
   EXPECT_NEAR(c.x(), -0.0016, 1e-4);
   EXPECT_NEAR(c.y(), 0.0001, 1e-4);

@@ -268,8 +268,8 @@ TEST(RbdVsMujoco, RandomUrdfTrees) {
 TEST(RbdVsMujoco, DeepChainAllJointTypes) {
   std::mt19937 rng(99);
   test::RandomTreeOptions opt;
-  opt.num_links = 7;
-  opt.max_depth = 6;
+  opt.num_links = 7;  // depth 6
+  opt.chain = true;
   for (int k = 0; k < 10; ++k) {
     const std::string urdf = test::randomUrdf(rng, opt);
     const RobotModel model = RobotModel::fromUrdfString(urdf);

@@ -52,6 +52,11 @@ struct Body {
   int idx_q = 0, idx_v = 0, nq = 1, nv = 1;
   Inertial inertial;  ///< merged mass properties in the body frame
   int joint = -1;     ///< index into RobotModel::joints() (-1 for the root)
+  // Fast paths (derived at construction): axis = axis_sign * e_{axis_index} when axis_index
+  // >= 0; placement.R is the identity when placement_rotation_identity.
+  int axis_index = -1;
+  double axis_sign = 1.0;
+  bool placement_rotation_identity = false;
 };
 
 /// An actuated one-dof joint with its URDF limits (continuous: +-inf position limits).
@@ -157,6 +162,14 @@ class RobotModel {
   const std::vector<int>& dofBody() const { return dof_body_; }
 };
 
+/// Spatial inertia in W about the world origin, in compact form: mass, first moment m c and
+/// rotational inertia about the origin (I_c - m [c]x^2). Composite inertias are plain sums.
+struct WorldInertia {
+  double m = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  Eigen::Matrix3d I = Eigen::Matrix3d::Zero();
+};
+
 using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 using Matrix3Xd = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -168,17 +181,17 @@ class RobotData {
  public:
   explicit RobotData(const RobotModel& model);
 
-  Eigen::VectorXd q, v;                    ///< last inputs to forwardKinematics
-  std::vector<Placement> oMb;              ///< body poses in W
-  std::vector<Vector6d> vel;               ///< body spatial velocities (world origin, W axes)
-  std::vector<Vector6d> acc_bias;          ///< body spatial accelerations at vdot = 0, no gravity
-  std::vector<Matrix6d> Ycrb;              ///< composite rigid-body inertias (W, world origin)
-  Matrix6Xd S;                             ///< motion subspace of every dof (W, world origin)
-  Eigen::MatrixXd M;                       ///< joint-space mass matrix (symmetric, full)
-  Eigen::VectorXd nle;                     ///< bias forces C(q,v) v + g(q)
-  std::vector<Vector6d> force;             ///< RNEA workspace
-  std::vector<Eigen::Vector3d> com_W;      ///< body COM in W
-  std::vector<Eigen::Matrix3d> inertia_W;  ///< body inertia about COM, W axes
+  Eigen::VectorXd q, v;                 ///< last inputs to forwardKinematics
+  std::vector<Placement> oMb;           ///< body poses in W
+  std::vector<Vector6d> vel;            ///< body spatial velocities (world origin, W axes)
+  std::vector<Vector6d> acc_bias;       ///< body spatial accelerations at vdot = 0, no gravity
+  std::vector<WorldInertia> inertia_O;  ///< body spatial inertias (W, world origin)
+  std::vector<WorldInertia> Ycrb;       ///< composite rigid-body inertias (W, world origin)
+  Matrix6Xd S;                          ///< motion subspace of every dof (W, world origin)
+  Eigen::MatrixXd M;                    ///< joint-space mass matrix (symmetric, full)
+  Eigen::VectorXd nle;                  ///< bias forces C(q,v) v + g(q)
+  std::vector<Vector6d> force;          ///< RNEA workspace
+  std::vector<Eigen::Vector3d> com_W;   ///< body COM in W
   bool kinematics_valid = false;
 };
 
