@@ -1,1 +1,2 @@
 pedi_add_gtest(test_ocp_riccati SOURCES test_ocp_riccati.cpp)
+pedi_add_gtest(test_ocp_vs_ipopt SOURCES test_ocp_vs_ipopt.cpp)

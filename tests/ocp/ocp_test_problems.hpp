@@ -292,10 +292,10 @@ class MassChainModel : public StageModel {
       Cx.setZero();
       Cu.setZero();
     }
-    if (k == N) {  // last mass at rest
-      c[0] = x[14 + 12];
-      c[1] = x[14 + 13];
-      if (jac) Cx(0, 26) = 1.0, Cx(1, 27) = 1.0;
+    if (k == N) {  // middle mass at rest
+      c[0] = x[14 + 6];
+      c[1] = x[14 + 7];
+      if (jac) Cx(0, 20) = 1.0, Cx(1, 21) = 1.0;
       return true;
     }
     double a[14];
@@ -384,7 +384,7 @@ class MassChainModel : public StageModel {
     Eigen::VectorXd uref(kNu);
     for (int i = 0; i < kM; ++i) uref[2 * i] = 0.0, uref[2 * i + 1] = model->m * model->g;
     for (int k = 0; k < N; ++k) p.cost[k].u_ref = uref;
-    p.setInputBounds(Eigen::VectorXd::Constant(kNu, -40.0), Eigen::VectorXd::Constant(kNu, 40.0));
+    p.setInputBounds(Eigen::VectorXd::Constant(kNu, -12.0), Eigen::VectorXd::Constant(kNu, 12.0));
     for (int k = 1; k <= N; ++k)
       for (int j = 0; j < kM; ++j) p.x_lb[k][2 * j + 1] = -1.2;
     return p;

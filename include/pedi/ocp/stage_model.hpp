@@ -59,6 +59,17 @@ class StageModel {
     return true;
   }
 
+  /// Optional structural sparsity of the constraint Jacobians of stage k at its current sizes
+  /// (true = may be nonzero); the default is dense. Only the sparse (Ipopt) back end uses it.
+  virtual void constraintSparsity(int k, Eigen::Ref<BoolMatrix> Cx, Eigen::Ref<BoolMatrix> Cu,
+                                  Eigen::Ref<BoolMatrix> Gx, Eigen::Ref<BoolMatrix> Gu) const {
+    (void)k;
+    Cx.setConstant(true);
+    Cu.setConstant(true);
+    Gx.setConstant(true);
+    Gu.setConstant(true);
+  }
+
   /// Optional structural sparsity of A and B (true = may be nonzero); the default is dense.
   /// Only the sparse (Ipopt) back end uses it. Must not depend on the evaluation point.
   virtual void dynamicsSparsity(int k, Eigen::Ref<BoolMatrix> A, Eigen::Ref<BoolMatrix> B) const {

@@ -1,0 +1,48 @@
+#pragma once
+// Ipopt back end for OcpProblem: the same problem transcribed as one sparse NLP (variables
+// [x_0, u_0, x_1, ..., x_N], exact sparse Jacobians from the stage model, Gauss-Newton
+// Lagrangian Hessian = the quadratic cost's Hessian, like RiccatiIpmSolver). Ipopt stays behind
+// a pimpl; this header needs Eigen and std only.
+#include <memory>
+#include <string>
+
+#include "pedi/ocp/ocp_problem.hpp"
+#include "pedi/solvers/ocp_solver.hpp"
+
+namespace pedi::ocp {
+
+struct IpoptOcpOptions : CommonSolverOptions {
+  int print_level = 0;
+  std::string linear_solver = "mumps";
+  double bound_relax_factor = 1e-8;  ///< Ipopt default; the Riccati IPM relaxes the same way
+  double warm_start_bound_push = 1e-6;
+  double warm_start_mult_bound_push = 1e-6;
+  bool exploit_sparsity = true;  ///< use StageModel::*Sparsity patterns (else dense blocks)
+};
+
+class IpoptOcpSolver final : public OcpSolver {
+ public:
+  using Options = IpoptOcpOptions;
+  IpoptOcpSolver(OcpProblem& problem, const Options& options = {});
+  ~IpoptOcpSolver() override;
+  IpoptOcpSolver(const IpoptOcpSolver&) = delete;
+  IpoptOcpSolver& operator=(const IpoptOcpSolver&) = delete;
+
+  SolverStatus solve() override;
+  void reset() override;
+  void setInitialGuess(const OcpSolution& guess) override;
+  void shift() override;
+  const OcpSolution& solution() const override;
+  const SolverStats& stats() const override;
+  SolverStatus status() const override;
+  OcpProblem& problem() override;
+  const char* name() const override { return "ipopt"; }
+
+  Options& options();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace pedi::ocp
