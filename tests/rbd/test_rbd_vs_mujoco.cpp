@@ -422,3 +422,51 @@ TEST(RbdVsMujoco, FlatSceneStandsOnWheels) {
 
 }  // namespace
 }  // namespace pedi::rbd
+
+namespace pedi::rbd {
+namespace {
+
+// The desk blocks the standing torso but not a leg: with the robot standing (q = 0) under the
+// desk top, the base collision box hits the desk top; standing in front of it, it does not; the
+// legs' collision shapes (bounding spheres) stay below the top's underside.
+TEST(RbdVsMujoco, DeskTopBlocksTheTorso) {
+  char err[1024] = {0};
+  const std::string path = std::string(PEDI_SOURCE_DIR) + "/models/tron1/scene_desk.xml";
+  MjModelPtr m(mj_loadXML(path.c_str(), nullptr, err, sizeof(err)));
+  ASSERT_TRUE(m) << err;
+  MjDataPtr d(mj_makeData(m.get()));
+  const int base_geom = mj_name2id(m.get(), mjOBJ_GEOM, "base_collision");
+  const int top = mj_name2id(m.get(), mjOBJ_GEOM, "desk_top");
+  ASSERT_GE(base_geom, 0);
+  ASSERT_GE(top, 0);
+  auto touches = [&](int g1, int g2) {
+    for (int c = 0; c < d->ncon; ++c) {
+      const mjContact& con = d->contact[c];
+      if ((con.geom1 == g1 && con.geom2 == g2) || (con.geom1 == g2 && con.geom2 == g1))
+        return con.dist < 0.0;
+    }
+    return false;
+  };
+  d->qpos[2] = 0.9068;  // wheels on the floor at q = 0 (FACTS sec. 1.2)
+  d->qpos[0] = 1.1;     // under the desk top (desk at x = 1.1)
+  mj_forward(m.get(), d.get());
+  EXPECT_TRUE(touches(base_geom, top)) << "the standing torso fits under the desk";
+  d->qpos[0] = 0.0;  // in front of the desk (its top starts at x = 0.7)
+  mj_forward(m.get(), d.get());
+  EXPECT_FALSE(touches(base_geom, top));
+  // The legs fit under it: the highest leg collision point at q = 0 is below its underside.
+  const double underside = d->geom_xpos[3 * top + 2] - m->geom_size[3 * top + 2];
+  EXPECT_NEAR(underside, 0.76, 1e-12);
+  for (const char* g :
+       {"abad_L_collision", "hip_L_collision", "knee_L_collision", "wheel_L_collision"}) {
+    const int id = mj_name2id(m.get(), mjOBJ_GEOM, g);
+    ASSERT_GE(id, 0) << g;
+    EXPECT_LT(d->geom_xpos[3 * id + 2] + m->geom_rbound[id], underside) << g;
+  }
+  // The object lies on the floor under the desk top.
+  const int obj = mj_name2id(m.get(), mjOBJ_BODY, "object");
+  EXPECT_LT(d->xpos[3 * obj + 2] + 0.01, underside - 0.5);
+}
+
+}  // namespace
+}  // namespace pedi::rbd
