@@ -9,7 +9,11 @@ namespace pedi {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-bool allFinite(const Eigen::MatrixXd& m) { return m.allFinite(); }
+// One vectorised pass: x * 0 is 0 for finite x and NaN for +-inf and NaN.
+template <typename T>
+bool allFinite(const T& m) {
+  return m.size() == 0 || (m.array() * 0.0).sum() == 0.0;
+}
 bool noNan(const Eigen::VectorXd& v) { return !v.hasNaN(); }
 }  // namespace
 
@@ -84,7 +88,7 @@ bool DenseQpSolver::validate(const DenseQpData& d) const {
       d.l.size() != n_ineq_ || d.u.size() != n_ineq_ || d.lb.size() != n_ || d.ub.size() != n_) {
     return false;
   }
-  if (!allFinite(d.H) || !d.g.allFinite() || !allFinite(d.A_eq) || !d.b_eq.allFinite() ||
+  if (!allFinite(d.H) || !allFinite(d.g) || !allFinite(d.A_eq) || !allFinite(d.b_eq) ||
       !allFinite(d.C)) {
     return false;
   }
@@ -142,27 +146,32 @@ void DenseQpSolver::computeD(const DenseQpData& d, int k) {
   if (upper) d_ = -d_;
 }
 
+void DenseQpSolver::rotateColumns(int j, double c, double s) {
+  double* __restrict x = J_.col(j).data();
+  double* __restrict y = J_.col(j + 1).data();
+  for (int row = 0; row < n_; ++row) {
+    const double t1 = x[row];
+    const double t2 = y[row];
+    x[row] = c * t1 + s * t2;
+    y[row] = -s * t1 + c * t2;
+  }
+}
+
 bool DenseQpSolver::addConstraint() {
   const int q = q_;
   const double full = d_.norm();
   const double tail = d_.tail(n_ - q).norm();
   if (q >= n_ || !(tail > settings_.dependency_tol * full)) return false;
-  // Rotate d[q..n-1] into d[q] by Givens rotations on the columns of J.
+  // Rotate d[q..n-1] into d[q] by Givens rotations of the columns of J (J' = J G keeps
+  // J'^T H J' = I, and J'^T n = G^T d puts the rotated value in d[j-1] and zero in d[j]).
   for (int j = n_ - 1; j > q; --j) {
-    const double a = d_[j - 1];
     const double b = d_[j];
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
-    const double c = a / h;
-    const double s = b / h;
+    const double a = d_[j - 1];
+    const double h = std::sqrt(a * a + b * b);
     d_[j - 1] = h;
     d_[j] = 0.0;
-    for (int row = 0; row < n_; ++row) {
-      const double t1 = J_(row, j - 1);
-      const double t2 = J_(row, j);
-      J_(row, j - 1) = c * t1 + s * t2;
-      J_(row, j) = -s * t1 + c * t2;
-    }
+    rotateColumns(j - 1, a / h, b / h);
   }
   R_.col(q).head(q + 1) = d_.head(q + 1);
   ++q_;
@@ -178,27 +187,24 @@ void DenseQpSolver::dropConstraint(int pos) {
     active_[static_cast<std::size_t>(k)] = active_[static_cast<std::size_t>(k + 1)];
     u_[k] = u_[k + 1];
   }
-  // R is now upper Hessenberg in columns pos..q-2: restore the triangle.
+  // R is now upper Hessenberg in columns pos..q-2: restore the triangle with rotations of rows
+  // (j, j+1) of R and the same rotations of columns (j, j+1) of J.
   for (int j = pos; j < q - 1; ++j) {
-    const double a = R_(j, j);
     const double b = R_(j + 1, j);
     if (b == 0.0) continue;
-    const double h = std::hypot(a, b);
+    const double a = R_(j, j);
+    const double h = std::sqrt(a * a + b * b);
     const double c = a / h;
     const double s = b / h;
-    for (int col = j; col < q - 1; ++col) {
+    R_(j, j) = h;
+    R_(j + 1, j) = 0.0;
+    for (int col = j + 1; col < q - 1; ++col) {
       const double t1 = R_(j, col);
       const double t2 = R_(j + 1, col);
       R_(j, col) = c * t1 + s * t2;
       R_(j + 1, col) = -s * t1 + c * t2;
     }
-    R_(j + 1, j) = 0.0;
-    for (int row = 0; row < n_; ++row) {
-      const double t1 = J_(row, j);
-      const double t2 = J_(row, j + 1);
-      J_(row, j) = c * t1 + s * t2;
-      J_(row, j + 1) = -s * t1 + c * t2;
-    }
+    rotateColumns(j, c, s);
   }
   R_.col(q - 1).head(q).setZero();
   u_[q - 1] = 0.0;
@@ -252,7 +258,7 @@ const DenseQpResult& DenseQpSolver::solve(const DenseQpData& d) {
   }
   J_.setIdentity();
   llt_.matrixU().solveInPlace(J_);  // J = L^-T
-  if (!J_.allFinite()) {
+  if (!allFinite(J_)) {
     finish(d, QpStatus::NumericalFailure);
     return result_;
   }

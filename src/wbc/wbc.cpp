@@ -1,5 +1,6 @@
 #include "pedi/wbc/wbc.hpp"
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -15,6 +16,7 @@ namespace pedi {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kRowsPerWheel = 5;  // 4 pyramid faces + the normal-force range
+constexpr int kMaxTaskRows = 18;  // torso linear + angular, 2 x (wheel centre + contact point)
 
 bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
 }  // namespace
@@ -40,9 +42,14 @@ struct Wbc::Impl {
                rbd::WheelContact(m, c.wheel_frames[1], c.wheel_radius_m)},
         nv(m.nv()),
         nj(m.numJoints()),
-        n(nv + nj + 6),
-        n_eq(nv),
+        reduced(c.eliminate_dynamics),
+        n_tl(nj + 6),
+        n(reduced ? n_tl : nv + n_tl),
+        n_eq(reduced ? 0 : nv),
         n_ineq(2 * kRowsPerWheel),
+        off_tau(reduced ? 0 : nv),
+        off_lambda(off_tau + nj),
+        llt_M(nv),
         qp(n, n_eq, n_ineq),
         solver(n, n_eq, n_ineq) {
     if (nv != 6 + nj) {
@@ -66,18 +73,27 @@ struct Wbc::Impl {
     solver.settings().warm_start = cfg.qp_warm_start;
     J_base.setZero(6, nv);
     J_torso.setZero(3, nv);
-    J_scaled.setZero(3, nv);
+    A_stack.setZero(kMaxTaskRows, nv);
+    b_stack.setZero(kMaxTaskRows);
+    AK.setZero(kMaxTaskRows + nv, n_tl);
+    bK.setZero(kMaxTaskRows + nv);
     for (auto& J : J_contact) J.setZero(3, nv);
+    B.setZero(nv, n_tl);
+    K.setZero(nv, n_tl);
+    k0.setZero(nv);
     residual.setZero(nv);
     cmd.tau.setZero(nj);
     cmd.qdd.setZero(nv);
-    // Constant parts of the QP: the torque selection in the dynamics and the bounds on tau.
+    // Constant parts: the torque selection S^T and the bounds on tau.
     qp.A_eq.setZero();
-    for (int j = 0; j < nj; ++j) qp.A_eq(tau_dof[static_cast<std::size_t>(j)], nv + j) = -1.0;
+    for (int j = 0; j < nj; ++j) {
+      B(tau_dof[static_cast<std::size_t>(j)], j) = 1.0;
+      if (!reduced) qp.A_eq(tau_dof[static_cast<std::size_t>(j)], nv + j) = -1.0;
+    }
     qp.lb.setConstant(-kInf);
     qp.ub.setConstant(kInf);
-    qp.lb.segment(nv, nj) = -tau_limit;
-    qp.ub.segment(nv, nj) = tau_limit;
+    qp.lb.segment(off_tau, nj) = -tau_limit;
+    qp.ub.segment(off_tau, nj) = tau_limit;
     for (auto& R : frames) R.setIdentity();
   }
 
@@ -111,13 +127,35 @@ struct Wbc::Impl {
     return true;
   }
 
-  // Adds |J qdd + jdotv - a_des|^2_W to the q-block of the cost.
+  // Appends the task |J qdd + jdotv - a_des|^2_W (J: 3 x nv) as rows sqrt(W) J, sqrt(W) b of
+  // the stacked least-squares system; assembleTasks() turns the stack into H and g at once.
   void addTask(const Eigen::Ref<const Eigen::MatrixXd>& J, const Eigen::Vector3d& jdotv,
                const Eigen::Vector3d& a_des, const Eigen::Vector3d& W) {
-    const Eigen::Vector3d b = jdotv - a_des;
-    J_scaled.noalias() = W.asDiagonal() * J;
-    qp.H.topLeftCorner(nv, nv).noalias() += J.transpose() * J_scaled;
-    qp.g.head(nv).noalias() += J_scaled.transpose() * b;
+    const Eigen::Vector3d w = W.cwiseSqrt();
+    A_stack.middleRows<3>(rows).noalias() = w.asDiagonal() * J;
+    b_stack.segment<3>(rows) = w.cwiseProduct(jdotv - a_des);
+    rows += 3;
+  }
+
+  // H += A' A and g += A' b over the stacked tasks. In the reduced QP qdd = K x + k0, so the
+  // rows become (A K) x + (A k0 + b), and w_qdd |qdd|^2 adds the rows sqrt(w_qdd) (K x + k0).
+  void assembleTasks() {
+    const int m = rows;
+    if (reduced) {
+      const double sw = std::sqrt(cfg.w_joint_acceleration);
+      AK.topRows(m).noalias() = A_stack.topRows(m) * K;
+      bK.head(m) = b_stack.head(m);
+      bK.head(m).noalias() += A_stack.topRows(m) * k0;
+      AK.middleRows(m, nv) = sw * K;
+      bK.segment(m, nv) = sw * k0;
+      const int mt = m + nv;
+      qp.H.noalias() += AK.topRows(mt).transpose() * AK.topRows(mt);
+      qp.g.noalias() += AK.topRows(mt).transpose() * bK.head(mt);
+    } else {
+      qp.H.topLeftCorner(nv, nv).noalias() += A_stack.topRows(m).transpose() * A_stack.topRows(m);
+      qp.g.head(nv).noalias() += A_stack.topRows(m).transpose() * b_stack.head(m);
+      qp.H.diagonal().head(nv).array() += cfg.w_joint_acceleration;
+    }
   }
 
   void fallback(const WbcState& s, WbcStatus status) {
@@ -143,7 +181,7 @@ struct Wbc::Impl {
     }
     rbd::update(model, data, s.q, s.v);
 
-    // ---- kinematics of the tasks ----
+    // ---- kinematics: torso, wheels, contact frames ----
     const rbd::Placement X = rbd::framePlacement(model, data, base_frame);
     const Eigen::Vector3d p_torso = X.act(cfg.torso_point_in_base);
     rbd::pointJacobian(model, data, base_body, p_torso, J_torso);
@@ -154,12 +192,42 @@ struct Wbc::Impl {
     const Eigen::Vector3d jdotv_rot =
         rbd::frameClassicalAcceleration(model, data, base_frame).tail<3>();
     const Eigen::Vector3d omega = J_base.bottomRows<3>() * s.v;
+    std::array<Eigen::Vector3d, 2> normals;
+    for (int i = 0; i < 2; ++i) {
+      const auto iu = static_cast<std::size_t>(i);
+      normals[iu] = r.wheels[iu].terrain_normal.normalized();
+      wheels[iu].compute(model, data, normals[iu]);
+      J_contact[iu] = wheels[iu].J_point;
+    }
+
+    // ---- dynamics: equality rows, or the affine map qdd = K [tau; lambda] + k0 ----
+    if (reduced) {
+      for (int i = 0; i < 2; ++i) {
+        B.block(0, nj + 3 * i, nv, 3) = J_contact[static_cast<std::size_t>(i)].transpose();
+      }
+      llt_M.compute(data.M);
+      if (llt_M.info() != Eigen::Success) {
+        cmd.qp_status = QpStatus::NumericalFailure;
+        fallback(s, WbcStatus::QpFailed);
+        return cmd;
+      }
+      K = B;
+      llt_M.solveInPlace(K);
+      k0 = -data.nle;
+      llt_M.solveInPlace(k0);
+    } else {
+      qp.b_eq = -data.nle;
+      qp.A_eq.topLeftCorner(nv, nv) = data.M;
+      for (int i = 0; i < 2; ++i) {
+        qp.A_eq.block(0, nv + nj + 3 * i, nv, 3) =
+            -J_contact[static_cast<std::size_t>(i)].transpose();
+      }
+    }
 
     // ---- cost ----
     qp.H.setZero();
     qp.g.setZero();
-    qp.H.diagonal().head(nv).setConstant(cfg.w_joint_acceleration);
-    qp.H.diagonal().segment(nv, nj).setConstant(cfg.w_torque);
+    rows = 0;
 
     const Eigen::Vector3d a_torso = r.torso_acceleration +
                                     cfg.kp_torso_position.cwiseProduct(r.torso_position - p_torso) +
@@ -173,16 +241,13 @@ struct Wbc::Impl {
         cfg.kd_torso_orientation.cwiseProduct(r.torso_angular_velocity - omega);
     addTask(J_base.bottomRows<3>(), jdotv_rot, alpha, cfg.w_torso_orientation);
 
-    qp.b_eq = -data.nle;
-    qp.A_eq.topLeftCorner(nv, nv) = data.M;
     for (int i = 0; i < 2; ++i) {
-      const WbcWheelReference& wr = r.wheels[static_cast<std::size_t>(i)];
-      rbd::WheelContact& wc = wheels[static_cast<std::size_t>(i)];
-      const Eigen::Vector3d nrm = wr.terrain_normal.normalized();
-      wc.compute(model, data, nrm);
-      J_contact[static_cast<std::size_t>(i)] = wc.J_point;
+      const auto iu = static_cast<std::size_t>(i);
+      const WbcWheelReference& wr = r.wheels[iu];
+      const rbd::WheelContact& wc = wheels[iu];
+      const Eigen::Vector3d& nrm = normals[iu];
       const bool stance = wr.mode != ContactMode::Swing;
-      const int col = nv + nj + 3 * i;
+      const int col = off_lambda + 3 * i;
 
       if (wr.track_position) {
         const Eigen::Vector3d v_w = wc.J_centre * s.v;
@@ -200,13 +265,11 @@ struct Wbc::Impl {
       }
 
       // GRF tracking.
-      qp.H.diagonal().segment<3>(col) = cfg.w_force;
-      qp.g.segment<3>(col) = -cfg.w_force.cwiseProduct(wr.force);
-      // Dynamics: - J_c^T lambda.
-      qp.A_eq.block(0, col, nv, 3) = -wc.J_point.transpose();
+      qp.H.diagonal().segment<3>(col) += cfg.w_force;
+      qp.g.segment<3>(col) -= cfg.w_force.cwiseProduct(wr.force);
 
       // Friction pyramid in the terrain-aligned contact frame (t1 rolling, t2 lateral, n).
-      Eigen::Matrix3d& F = frames[static_cast<std::size_t>(i)];
+      Eigen::Matrix3d& F = frames[iu];
       Eigen::Vector3d t1 = wc.R_contact.col(0);
       t1 = (t1 - t1.dot(nrm) * nrm).normalized();
       F.col(0) = t1;
@@ -240,6 +303,9 @@ struct Wbc::Impl {
       }
     }
 
+    assembleTasks();
+    qp.H.diagonal().segment(off_tau, nj).array() += cfg.w_torque;
+
     const DenseQpResult& res = solver.solve(qp);
     cmd.qp_status = res.status;
     cmd.qp_iterations = res.iterations;
@@ -249,10 +315,16 @@ struct Wbc::Impl {
     }
     cmd.status = WbcStatus::Ok;
     cmd.fallback = false;
-    cmd.qdd = res.z.head(nv);
-    cmd.tau = res.z.segment(nv, nj);
-    for (int i = 0; i < 2; ++i)
-      cmd.force[static_cast<std::size_t>(i)] = res.z.segment<3>(nv + nj + 3 * i);
+    cmd.tau = res.z.segment(off_tau, nj);
+    for (int i = 0; i < 2; ++i) {
+      cmd.force[static_cast<std::size_t>(i)] = res.z.segment<3>(off_lambda + 3 * i);
+    }
+    if (reduced) {
+      cmd.qdd = k0;
+      cmd.qdd.noalias() += K * res.z;
+    } else {
+      cmd.qdd = res.z.head(nv);
+    }
     residual.noalias() = data.M * cmd.qdd;
     residual += data.nle;
     for (int j = 0; j < nj; ++j) residual[tau_dof[static_cast<std::size_t>(j)]] -= cmd.tau[j];
@@ -268,14 +340,21 @@ struct Wbc::Impl {
   WbcConfig cfg;
   rbd::RobotData data;
   std::array<rbd::WheelContact, 2> wheels;
-  int nv, nj, n, n_eq, n_ineq;
+  int nv, nj;
+  bool reduced;
+  int n_tl, n, n_eq, n_ineq, off_tau, off_lambda;
   int base_frame = -1, base_body = 0;
   std::vector<int> tau_dof;
   Eigen::VectorXd tau_limit;
-  Eigen::MatrixXd J_base, J_torso, J_scaled;
+  Eigen::MatrixXd J_base, J_torso;
+  Eigen::MatrixXd A_stack, AK;  // stacked task rows (kMaxTaskRows x nv), and times K
+  Eigen::VectorXd b_stack, bK;
+  int rows = 0;
   std::array<Eigen::MatrixXd, 2> J_contact;
   std::array<Eigen::Matrix3d, 2> frames;
-  Eigen::VectorXd residual;
+  Eigen::LLT<Eigen::MatrixXd> llt_M;
+  Eigen::MatrixXd B, K;
+  Eigen::VectorXd k0, residual;
   DenseQpData qp;
   DenseQpSolver solver;
   WbcCommand cmd;

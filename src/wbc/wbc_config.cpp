@@ -98,6 +98,13 @@ std::map<std::string, Setter> setters() {
       fail(k, "expected true or false");
     }
   };
+  s["eliminate_dynamics"] = [](WbcConfig& c, const YAML::Node& n, const std::string& k) {
+    try {
+      c.eliminate_dynamics = n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(k, "expected true or false");
+    }
+  };
   s["qp_max_iterations"] = [](WbcConfig& c, const YAML::Node& n, const std::string& k) {
     const double v = readDouble(n, k);
     if (v != std::floor(v) || v < 1 || v > 1e6) fail(k, "expected a positive integer");

@@ -73,24 +73,52 @@ void expectLimits(const Wbc& wbc, const WbcReference& ref, const WbcCommand& c, 
 }
 
 TEST_F(WbcTest, SatisfiesFullOrderDynamics) {
-  const WbcConfig cfg = WbcConfig::tron1();
-  Wbc wbc(model(), cfg);
-  EXPECT_EQ(wbc.qpVariables(), 28);
-  EXPECT_EQ(wbc.qpEqualities(), 14);
-  std::mt19937 rng(1);
-  for (int trial = 0; trial < 200; ++trial) {
+  for (const bool eliminate : {true, false}) {
+    SCOPED_TRACE(eliminate ? "reduced QP" : "full QP");
+    WbcConfig cfg = WbcConfig::tron1();
+    cfg.eliminate_dynamics = eliminate;
+    Wbc wbc(model(), cfg);
+    EXPECT_EQ(wbc.qpVariables(), eliminate ? 14 : 28);
+    EXPECT_EQ(wbc.qpEqualities(), eliminate ? 0 : 14);
+    std::mt19937 rng(1);
+    for (int trial = 0; trial < 200; ++trial) {
+      SCOPED_TRACE(trial);
+      const WbcState s = test::randomState(model(), rng);
+      WbcReference ref = test::referenceNear(model(), cfg, s, rng);
+      if (trial % 4 == 1) ref.wheels[trial % 2].mode = ContactMode::Swing;
+      if (trial % 4 == 2) ref.wheels[0].mode = ContactMode::Object;
+      const WbcCommand& c = wbc.solve(s, ref);
+      ASSERT_EQ(c.status, WbcStatus::Ok) << toString(c.qp_status);
+      EXPECT_FALSE(c.fallback);
+      const Eigen::VectorXd r = dynamicsResidual(model(), cfg, s, c);
+      EXPECT_LE(r.lpNorm<Eigen::Infinity>(), 1e-8);
+      EXPECT_LE(c.dynamics_residual, 1e-8);
+      expectLimits(wbc, ref, c, 1e-7);
+    }
+  }
+}
+
+TEST_F(WbcTest, ReducedAndFullQpAgree) {
+  // Substituting the dynamics leaves the minimiser unchanged: both formulations give the same
+  // torques, forces and accelerations.
+  WbcConfig full_cfg = WbcConfig::tron1();
+  full_cfg.eliminate_dynamics = false;
+  Wbc reduced(model(), WbcConfig::tron1()), full(model(), full_cfg);
+  std::mt19937 rng(12);
+  for (int trial = 0; trial < 100; ++trial) {
     SCOPED_TRACE(trial);
     const WbcState s = test::randomState(model(), rng);
-    WbcReference ref = test::referenceNear(model(), cfg, s, rng);
-    if (trial % 4 == 1) ref.wheels[trial % 2].mode = ContactMode::Swing;
-    if (trial % 4 == 2) ref.wheels[0].mode = ContactMode::Object;
-    const WbcCommand& c = wbc.solve(s, ref);
-    ASSERT_EQ(c.status, WbcStatus::Ok) << toString(c.qp_status);
-    EXPECT_FALSE(c.fallback);
-    const Eigen::VectorXd r = dynamicsResidual(model(), cfg, s, c);
-    EXPECT_LE(r.lpNorm<Eigen::Infinity>(), 1e-8);
-    EXPECT_LE(c.dynamics_residual, 1e-8);
-    expectLimits(wbc, ref, c, 1e-7);
+    WbcReference ref = test::referenceNear(model(), full_cfg, s, rng, 0.1);
+    ref.torso_acceleration *= 20.0;  // activate constraints
+    if (trial % 3 == 0) ref.wheels[trial % 2].mode = ContactMode::Swing;
+    const WbcCommand a = reduced.solve(s, ref);
+    const WbcCommand& b = full.solve(s, ref);
+    ASSERT_EQ(a.status, WbcStatus::Ok);
+    ASSERT_EQ(b.status, WbcStatus::Ok);
+    EXPECT_LE((a.tau - b.tau).lpNorm<Eigen::Infinity>(), 1e-6);
+    EXPECT_LE((a.qdd - b.qdd).lpNorm<Eigen::Infinity>(), 1e-6);
+    EXPECT_LE((a.force[0] - b.force[0]).lpNorm<Eigen::Infinity>(), 1e-6);
+    EXPECT_LE((a.force[1] - b.force[1]).lpNorm<Eigen::Infinity>(), 1e-6);
   }
 }
 

@@ -110,6 +110,7 @@ class DenseQpSolver {
   double rowNorm(int k) const;                      // |n_k|
   void computeD(const DenseQpData& d, int k);       // d_ = J' n_k
   bool addConstraint();                             // uses d_
+  void rotateColumns(int j, double c, double s);    // Givens rotation of columns j, j+1 of J
   void dropConstraint(int pos);
   void solveEqp(const DenseQpData& d);                      // x_, u_ for the current active set
   double activeOffset(const DenseQpData& d, int id) const;  // b_k of an active constraint

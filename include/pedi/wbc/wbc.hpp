@@ -10,7 +10,9 @@
 //        f_n,min <= n . lambda_i <= f_n,max,  |tau| <= torque limits of the URDF,
 //        lambda_i = 0 for a swing wheel,
 //
-// with tasks: torso point linear acceleration and torso angular acceleration (PD on the
+// (by default the dynamics are substituted, qdd = M^-1 (S^T tau + J_c^T lambda - h), and the QP
+// is solved in (tau, lambda); WbcConfig::eliminate_dynamics = false keeps qdd and the equality
+// rows; the minimiser is the same), with tasks: torso point linear acceleration and torso angular acceleration (PD on the
 // reference plus its feed-forward), wheel-centre position/velocity (PD + feed-forward), and
 // contact-point velocity damping for stance wheels. See docs/wbc.md.
 //

@@ -50,6 +50,11 @@ struct WbcConfig {
   double torque_limit_scale = 1.0;
 
   // ---- solver and fallback -------------------------------------------------------------------
+  /// true (default): substitute qdd = M^-1 (S^T tau + J_c^T lambda - h) and solve the QP in
+  /// (tau, lambda) only, 14 variables and no equalities for Tron1 (the same minimiser, about 10x
+  /// faster); qdd is then recovered from the dynamics. false: the QP in (qdd, tau, lambda) with
+  /// the dynamics as equality constraints (28 variables, 14 equalities for Tron1).
+  bool eliminate_dynamics = true;
   int qp_max_iterations = 200;
   bool qp_warm_start = true;
   /// Fallback when the QP fails or the input is invalid: tau = -d * qdot_joint, clamped to the
