@@ -151,13 +151,38 @@ void crba(const RobotModel& model, RobotData& data) {
   const auto& dof_parent = model.dofParent();
   const auto& dof_body = model.dofBody();
   const int nv = model.nv();
-  for (int k = nv - 1; k >= 0; --k) {
+  const Placement& Xb = data.oMb[0];
+  // Joint dofs: M_jk = S_j^T (Y_k^c S_k) along the ancestor chain; the free-flyer rows in
+  // closed form: linear rows = the force F_lin itself, angular rows = R^T (F_ang + F_lin x p)
+  // (the force moved to the base origin, in base axes).
+  for (int k = nv - 1; k >= 6; --k) {
     const Vector6d F = inertiaTimes(data.Ycrb[dof_body[k]], data.S.col(k));
-    for (int j = k; j >= 0; j = dof_parent[j]) {
+    int j = k;
+    for (; j >= 6; j = dof_parent[j]) {
       const double mjk = data.S.col(j).dot(F);
       data.M(j, k) = mjk;
       data.M(k, j) = mjk;
     }
+    Eigen::Matrix<double, 6, 1> col;
+    col.head<3>() = F.head<3>();
+    col.tail<3>().noalias() = Xb.R.transpose() * (F.tail<3>() + F.head<3>().cross(Xb.p));
+    data.M.block<6, 1>(0, k) = col;
+    data.M.block<1, 6>(k, 0) = col.transpose();
+  }
+  // Free-flyer block from the total composite inertia (m, h = m c, I about the world origin):
+  // [[m 1, -[h - m p]x R], [R^T [h - m p]x, R^T I_p R]], I_p = inertia about the base origin.
+  {
+    const WorldInertia& Y = data.Ycrb[0];
+    const Eigen::Vector3d hr = Y.h - Y.m * Xb.p;  // first moment about the base origin
+    // I_p = I_O + [h]x [p]x + [p]x [h]x - m [p]x^2  (reference point moved from O to p)
+    const Eigen::Matrix3d Pp = skew(Xb.p), Hh = skew(Y.h);
+    const Eigen::Matrix3d Ip = Y.I + Hh * Pp + Pp * Hh - Y.m * Pp * Pp;
+    const Eigen::Matrix3d Bl = -skew(hr) * Xb.R;
+    data.M.block<3, 3>(0, 0) = Y.m * Eigen::Matrix3d::Identity();
+    data.M.block<3, 3>(0, 3) = Bl;
+    data.M.block<3, 3>(3, 0) = Bl.transpose();
+    const Eigen::Matrix3d Ib = Xb.R.transpose() * Ip * Xb.R;
+    data.M.block<3, 3>(3, 3) = 0.5 * (Ib + Ib.transpose());  // exactly symmetric
   }
   // Entries between dofs on different branches stay at the zero they were sized with.
 }
@@ -174,7 +199,10 @@ void nonLinearEffects(const RobotModel& model, RobotData& data) {
     data.force[i] = inertiaTimes(Y, data.acc_bias[i] + ag) + forceCross(V, inertiaTimes(Y, V));
   }
   for (int i = nb - 1; i > 0; --i) data.force[bodies[i].parent] += data.force[i];
-  data.nle.head<6>() = data.S.leftCols<6>().transpose() * data.force[0];
+  const Placement& Xb = data.oMb[0];
+  const Vector6d& f0 = data.force[0];
+  data.nle.head<3>() = f0.head<3>();
+  data.nle.segment<3>(3).noalias() = Xb.R.transpose() * (f0.tail<3>() + f0.head<3>().cross(Xb.p));
   for (int i = 1; i < nb; ++i)
     data.nle(bodies[i].idx_v) = data.S.col(bodies[i].idx_v).dot(data.force[i]);
 }
