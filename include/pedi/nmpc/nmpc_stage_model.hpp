@@ -1,0 +1,96 @@
+#pragma once
+// The NMPC's stage model (paper eqs. 16-23): the generated TRB / TRBO-1D semi-implicit Euler
+// step and, per stage, the constraints that the contact / slip schedule selects. See
+// docs/nmpc.md for the list of rows per mode. Everything is sized at construction; set the
+// schedule with setSchedule() (no allocation) before a solve.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "pedi/generated/param_layout.hpp"
+#include "pedi/model/trb_params.hpp"
+#include "pedi/nmpc/contact_schedule.hpp"
+#include "pedi/nmpc/nmpc_config.hpp"
+#include "pedi/ocp/stage_model.hpp"
+
+namespace pedi {
+
+class NmpcStageModel final : public ocp::StageModel {
+ public:
+  NmpcStageModel(const TrbParams& params, const NmpcConfig& config);
+
+  /// Copies the schedule (size N, already validated by Nmpc). Does not allocate.
+  void setSchedule(const ContactSchedule& schedule);
+  const StageMode& mode(int k) const { return mode_[k]; }
+  int horizon() const { return N_; }
+  bool isTrbo() const { return trbo_; }
+  /// Generated parameter array of stage k (the OnObject flags follow the schedule).
+  const double* paramArray(int k) const { return p_[k].data(); }
+
+  /// Row kinds (for tests and docs): which constraint a row of stage k is.
+  enum class Row : unsigned char {
+    RollingContact,   ///< vdot_c component = 0 (eq. 18-19)
+    SwingForce,       ///< lambda component = 0
+    TouchdownVel,     ///< v_c component (relative to the object) = 0 at touchdown
+    TouchdownHeight,  ///< p_c,z = surface height at touchdown
+    ObjectStick,      ///< sdot_o(t_k+1) = 0
+    ObjectSlip,       ///< f_o + d mu_o N = 0
+    FrictionFace,     ///< +-l_x or +-l_y - mu l_z <= 0 in the contact frame
+    NormalMax,        ///< l_z - lambda_max <= 0
+    Clearance,        ///< h_min - p_c,z <= 0
+    CoulombStick,     ///< +-f_o - mu_o N <= 0
+    SlipDirection     ///< -d sdot_o(t_k+1) <= 0
+  };
+  Row equalityRow(int k, int i) const { return eqRow_[k][i].kind; }
+  Row inequalityRow(int k, int i) const { return inRow_[k][i].kind; }
+
+  // StageModel
+  bool dynamics(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u, ocp::VecRef x_next,
+                ocp::MatRef A, ocp::MatRef B, bool jac) override;
+  int maxEqualities(int k) const override;
+  int numEqualities(int k) const override { return nEq_[k]; }
+  bool equalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u, ocp::VecRef c,
+                  ocp::MatRef Cx, ocp::MatRef Cu, bool jac) override;
+  int maxInequalities(int k) const override;
+  int numInequalities(int k) const override { return nIn_[k]; }
+  bool inequalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u, ocp::VecRef g,
+                    ocp::MatRef Gx, ocp::MatRef Gu, bool jac) override;
+  void constraintSparsity(int k, Eigen::Ref<ocp::BoolMatrix> Cx, Eigen::Ref<ocp::BoolMatrix> Cu,
+                          Eigen::Ref<ocp::BoolMatrix> Gx,
+                          Eigen::Ref<ocp::BoolMatrix> Gu) const override;
+  void dynamicsSparsity(int k, Eigen::Ref<ocp::BoolMatrix> A,
+                        Eigen::Ref<ocp::BoolMatrix> B) const override;
+
+ private:
+  struct RowSpec {
+    Row kind = Row::RollingContact;
+    int wheel = 0;       ///< wheel index (contact rows)
+    int comp = 0;        ///< component / face index
+    double value = 0.0;  ///< mu, bound, height or direction, as the kind needs
+  };
+  using Pattern = Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>;
+
+  void buildRows(int k);
+  double mu(WheelMode m) const;
+  void rowSparsity(const RowSpec& r, Eigen::Ref<ocp::BoolMatrix> Px, Eigen::Ref<ocp::BoolMatrix> Pu,
+                   int row, bool has_u) const;
+
+  TrbParams params_;
+  NmpcConfig cfg_;
+  bool trbo_;
+  int N_, nx_, nu_, nq_;
+  int velOff_;                                                ///< offset of qdot in x
+  std::vector<std::array<double, generated::kNumParams>> p_;  ///< per stage 0..N
+  std::vector<StageMode> mode_;                               ///< 0..N (N repeats N-1)
+  std::vector<int> nEq_, nIn_;
+  std::vector<std::array<RowSpec, 16>> eqRow_, inRow_;
+  Eigen::Vector3d e_o_;
+  // scratch (col-major generated outputs)
+  Eigen::MatrixXd A_, B_;
+  Eigen::VectorXd acc_, fl_, kin_;
+  Eigen::MatrixXd acc_x_, acc_u_, fl_x_, fl_u_, kin_x_;
+  // structural patterns of the generated functions
+  Pattern qddPx_, qddPu_, accPx_, accPu_, flPx_, flPu_, kinPx_;
+};
+
+}  // namespace pedi

@@ -1,0 +1,496 @@
+#include "pedi/nmpc/nmpc_stage_model.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "pedi/generated/trb.hpp"
+#include "pedi/generated/trbo1d.hpp"
+#include "pedi/model/trb_index.hpp"
+
+namespace pedi {
+
+namespace {
+using Eigen::MatrixXd;
+using Eigen::VectorXd;
+namespace g = generated;
+
+constexpr int kObjIdx = trbo1d::kObjectPos;   // s_o in q
+constexpr int kFo = trbo1d::kObjectFriction;  // f_o in u
+constexpr int kKinBlock = 19;                 // values per wheel in *_contact_kinematics
+constexpr int kKinPc = 12, kKinVc = 15;       // contact point / velocity offsets
+
+template <class M>
+void fillPattern(M& P, int nnz, const int* rows, const int* cols) {
+  P.setConstant(false);
+  for (int i = 0; i < nnz; ++i) P(rows[i], cols[i]) = true;
+}
+}  // namespace
+
+NmpcStageModel::NmpcStageModel(const TrbParams& params, const NmpcConfig& config)
+    : ocp::StageModel(config.model == NmpcModel::Trbo1d ? trbo1d::kNx : trb::kNx,
+                      config.model == NmpcModel::Trbo1d ? trbo1d::kNu : trb::kNu),
+      params_(params),
+      cfg_(config),
+      trbo_(config.model == NmpcModel::Trbo1d),
+      N_(config.horizon) {
+  nx_ = nx();
+  nu_ = nu();
+  nq_ = nx_ / 2;
+  velOff_ = nq_;
+  params_.validate();
+  e_o_ = params_.object_axis_W;
+  std::array<double, g::kNumParams> p0{};
+  params_.toArray(p0.data());
+  p_.assign(N_ + 1, p0);
+  mode_.assign(N_ + 1, StageMode{});
+  nEq_.assign(N_ + 1, 0);
+  nIn_.assign(N_ + 1, 0);
+  eqRow_.assign(N_ + 1, {});
+  inRow_.assign(N_ + 1, {});
+  A_.setZero(nx_, nx_);
+  B_.setZero(nx_, nu_);
+  acc_.setZero(6);
+  fl_.setZero(6);
+  kin_.setZero(2 * kKinBlock);
+  acc_x_.setZero(6, nx_);
+  acc_u_.setZero(6, nu_);
+  fl_x_.setZero(6, nx_);
+  fl_u_.setZero(6, nu_);
+  kin_x_.setZero(2 * kKinBlock, nx_);
+  qddPx_.resize(nq_, nx_);
+  qddPu_.resize(nq_, nu_);
+  accPx_.resize(6, nx_);
+  accPu_.resize(6, nu_);
+  flPx_.resize(6, nx_);
+  flPu_.resize(6, nu_);
+  kinPx_.resize(2 * kKinBlock, nx_);
+  if (trbo_) {
+    fillPattern(qddPx_, g::trbo1d_qdd_x_nnz, g::trbo1d_qdd_x_rows, g::trbo1d_qdd_x_cols);
+    fillPattern(qddPu_, g::trbo1d_qdd_u_nnz, g::trbo1d_qdd_u_rows, g::trbo1d_qdd_u_cols);
+    fillPattern(accPx_, g::trbo1d_contact_acc_x_nnz, g::trbo1d_contact_acc_x_rows,
+                g::trbo1d_contact_acc_x_cols);
+    fillPattern(accPu_, g::trbo1d_contact_acc_u_nnz, g::trbo1d_contact_acc_u_rows,
+                g::trbo1d_contact_acc_u_cols);
+    fillPattern(flPx_, g::trbo1d_contact_force_local_x_nnz, g::trbo1d_contact_force_local_x_rows,
+                g::trbo1d_contact_force_local_x_cols);
+    fillPattern(flPu_, g::trbo1d_contact_force_local_u_nnz, g::trbo1d_contact_force_local_u_rows,
+                g::trbo1d_contact_force_local_u_cols);
+    fillPattern(kinPx_, g::trbo1d_contact_kinematics_x_nnz, g::trbo1d_contact_kinematics_x_rows,
+                g::trbo1d_contact_kinematics_x_cols);
+  } else {
+    fillPattern(qddPx_, g::trb_qdd_x_nnz, g::trb_qdd_x_rows, g::trb_qdd_x_cols);
+    fillPattern(qddPu_, g::trb_qdd_u_nnz, g::trb_qdd_u_rows, g::trb_qdd_u_cols);
+    fillPattern(accPx_, g::trb_contact_acc_x_nnz, g::trb_contact_acc_x_rows,
+                g::trb_contact_acc_x_cols);
+    fillPattern(accPu_, g::trb_contact_acc_u_nnz, g::trb_contact_acc_u_rows,
+                g::trb_contact_acc_u_cols);
+    fillPattern(flPx_, g::trb_contact_force_local_x_nnz, g::trb_contact_force_local_x_rows,
+                g::trb_contact_force_local_x_cols);
+    fillPattern(flPu_, g::trb_contact_force_local_u_nnz, g::trb_contact_force_local_u_rows,
+                g::trb_contact_force_local_u_cols);
+    fillPattern(kinPx_, g::trb_contact_kinematics_x_nnz, g::trb_contact_kinematics_x_rows,
+                g::trb_contact_kinematics_x_cols);
+  }
+  setSchedule(ContactSchedule(N_));
+}
+
+double NmpcStageModel::mu(WheelMode m) const {
+  const double mu0 =
+      m == WheelMode::Object ? cfg_.limits.mu_wheel_object : cfg_.limits.mu_wheel_ground;
+  return cfg_.limits.friction_pyramid_inscribed ? mu0 / std::sqrt(2.0) : mu0;
+}
+
+int NmpcStageModel::maxEqualities(int k) const {
+  if (k >= N_) return 0;
+  return 6 + (k >= 1 ? 8 : 0) + (trbo_ ? 1 : 0);
+}
+
+int NmpcStageModel::maxInequalities(int k) const {
+  if (k >= N_) return 2;
+  return 10 + (trbo_ ? 2 : 0);
+}
+
+void NmpcStageModel::setSchedule(const ContactSchedule& s) {
+  const int n = std::min(N_, s.size());
+  for (int k = 0; k < n; ++k) mode_[k] = s[k];
+  for (int k = n; k <= N_; ++k) mode_[k] = n > 0 ? s[n - 1] : StageMode{};
+  for (int k = 0; k <= N_; ++k) {
+    p_[k][g::kPOnObject0] = mode_[k].wheel[0] == WheelMode::Object ? 1.0 : 0.0;
+    p_[k][g::kPOnObject1] = mode_[k].wheel[1] == WheelMode::Object ? 1.0 : 0.0;
+  }
+  for (int k = 0; k <= N_; ++k) buildRows(k);
+}
+
+void NmpcStageModel::buildRows(int k) {
+  int ne = 0, ni = 0;
+  auto eq = [&](Row kind, int wheel, int comp, double value) {
+    eqRow_[k][ne++] = RowSpec{kind, wheel, comp, value};
+  };
+  auto in = [&](Row kind, int wheel, int comp, double value) {
+    inRow_[k][ni++] = RowSpec{kind, wheel, comp, value};
+  };
+  const NmpcLimits& L = cfg_.limits;
+  if (k < N_) {
+    const StageMode& m = mode_[k];
+    for (int i = 0; i < 2; ++i)
+      for (int a = 0; a < 3; ++a)
+        eq(m.wheel[i] == WheelMode::Swing ? Row::SwingForce : Row::RollingContact, i, a, 0.0);
+    if (trbo_) {
+      if (m.object == ObjectMode::Stick)
+        eq(Row::ObjectStick, 0, 0, 0.0);
+      else
+        eq(Row::ObjectSlip, 0, 0, static_cast<double>(m.slide_direction));
+    }
+    if (k >= 1)
+      for (int i = 0; i < 2; ++i)
+        if (mode_[k - 1].wheel[i] == WheelMode::Swing && m.wheel[i] != WheelMode::Swing) {
+          const bool obj = trbo_ && m.wheel[i] == WheelMode::Object;
+          for (int a = 0; a < 3; ++a) eq(Row::TouchdownVel, i, a, obj ? 1.0 : 0.0);
+          eq(Row::TouchdownHeight, i, 0,
+             m.wheel[i] == WheelMode::Object ? L.object_top_height : L.ground_height);
+        }
+    for (int i = 0; i < 2; ++i)
+      if (m.wheel[i] != WheelMode::Swing) {
+        const double mui = mu(m.wheel[i]);
+        for (int f = 0; f < 4; ++f) in(Row::FrictionFace, i, f, mui);
+        in(Row::NormalMax, i, 0, L.lambda_z_max);
+      }
+    if (trbo_) {
+      if (m.object == ObjectMode::Stick) {
+        in(Row::CoulombStick, 0, +1, 0.0);
+        in(Row::CoulombStick, 0, -1, 0.0);
+      } else {
+        in(Row::SlipDirection, 0, 0, static_cast<double>(m.slide_direction));
+      }
+    }
+  }
+  // Swing clearance on the interior states x_k of a swing phase (docs/nmpc.md).
+  if (k >= 1 && L.swing_clearance > 0.0) {
+    for (int i = 0; i < 2; ++i) {
+      auto swing = [&](int s) { return mode_[std::min(s, N_ - 1)].wheel[i] == WheelMode::Swing; };
+      if (!swing(k - 1) || (k < N_ && !swing(k))) continue;
+      int a = k - 1;
+      while (a > 0 && swing(a - 1)) --a;  // first swing stage (lift-off state x_a)
+      int b = k;
+      while (b < N_ && swing(b)) ++b;  // first contact stage after the swing (touchdown x_b)
+      const int j = k - a;
+      const int l = b < N_ ? b - k : 1 << 20;
+      const int r = std::min(j, l - 1);
+      if (r < 1) continue;
+      const double ramp = std::max(1, L.swing_ramp_stages);
+      in(Row::Clearance, i, 0, L.swing_clearance * std::min(1.0, r / ramp));
+    }
+  }
+  nEq_[k] = ne;
+  nIn_[k] = ni;
+}
+
+bool NmpcStageModel::dynamics(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
+                              ocp::VecRef x_next, ocp::MatRef A, ocp::MatRef B, bool jac) {
+  const double* p = p_[k].data();
+  if (!jac) {
+    if (trbo_)
+      g::trbo1d_step(x.data(), u.data(), p, cfg_.dt, x_next.data());
+    else
+      g::trb_step(x.data(), u.data(), p, cfg_.dt, x_next.data());
+    return true;
+  }
+  const bool directA = A.innerStride() == 1 && A.outerStride() == A.rows();
+  const bool directB = B.innerStride() == 1 && B.outerStride() == B.rows();
+  double* Ad = directA ? A.data() : A_.data();
+  double* Bd = directB ? B.data() : B_.data();
+  if (trbo_)
+    g::trbo1d_step_jac(x.data(), u.data(), p, cfg_.dt, x_next.data(), Ad, Bd);
+  else
+    g::trb_step_jac(x.data(), u.data(), p, cfg_.dt, x_next.data(), Ad, Bd);
+  if (!directA) A = A_;
+  if (!directB) B = B_;
+  return true;
+}
+
+bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
+                                ocp::VecRef c, ocp::MatRef Cx, ocp::MatRef Cu, bool jac) {
+  const int n = nEq_[k];
+  if (n == 0) return true;
+  const double* p = p_[k].data();
+  bool need_acc = false, need_kin = false;
+  for (int r = 0; r < n; ++r) {
+    const Row kind = eqRow_[k][r].kind;
+    need_acc |= kind == Row::RollingContact;
+    need_kin |= kind == Row::TouchdownVel || kind == Row::TouchdownHeight;
+  }
+  if (need_acc) {
+    if (jac) {
+      if (trbo_)
+        g::trbo1d_contact_acc_jac(x.data(), u.data(), p, acc_.data(), acc_x_.data(), acc_u_.data());
+      else
+        g::trb_contact_acc_jac(x.data(), u.data(), p, acc_.data(), acc_x_.data(), acc_u_.data());
+    } else {
+      if (trbo_)
+        g::trbo1d_contact_acc(x.data(), u.data(), p, acc_.data());
+      else
+        g::trb_contact_acc(x.data(), u.data(), p, acc_.data());
+    }
+  }
+  if (need_kin) {
+    if (jac) {
+      if (trbo_)
+        g::trbo1d_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
+      else
+        g::trb_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
+    } else {
+      if (trbo_)
+        g::trbo1d_contact_kinematics(x.data(), p, kin_.data());
+      else
+        g::trb_contact_kinematics(x.data(), p, kin_.data());
+    }
+  }
+  const double dt = cfg_.dt, mo = params_.object_mass_kg, muo = cfg_.limits.mu_object_ground,
+               grav = params_.gravity_mps2;
+  const int sdot = velOff_ + kObjIdx;
+  double on[2] = {p[g::kPOnObject0], p[g::kPOnObject1]};
+  for (int r = 0; r < n; ++r) {
+    const RowSpec& s = eqRow_[k][r];
+    const int i = s.wheel, a = s.comp;
+    if (jac) {
+      Cx.row(r).setZero();
+      Cu.row(r).setZero();
+    }
+    switch (s.kind) {
+      case Row::RollingContact:
+        c[r] = acc_[3 * i + a];
+        if (jac) {
+          Cx.row(r) = acc_x_.row(3 * i + a);
+          Cu.row(r) = acc_u_.row(3 * i + a);
+        }
+        break;
+      case Row::SwingForce:
+        c[r] = u[trb::grf(i) + a];
+        if (jac) Cu(r, trb::grf(i) + a) = 1.0;
+        break;
+      case Row::TouchdownVel: {
+        const bool obj = s.value != 0.0;
+        c[r] = kin_[kKinBlock * i + kKinVc + a] - (obj ? x[sdot] * e_o_[a] : 0.0);
+        if (jac) {
+          Cx.row(r) = kin_x_.row(kKinBlock * i + kKinVc + a);
+          if (obj) Cx(r, sdot) -= e_o_[a];
+        }
+        break;
+      }
+      case Row::TouchdownHeight:
+        c[r] = kin_[kKinBlock * i + kKinPc + 2] - s.value;
+        if (jac) Cx.row(r) = kin_x_.row(kKinBlock * i + kKinPc + 2);
+        break;
+      case Row::ObjectStick: {
+        double lr = 0.0;
+        for (int w = 0; w < 2; ++w) lr += on[w] * e_o_.dot(u.segment<3>(trb::grf(w)));
+        c[r] = x[sdot] + dt * (u[kFo] - lr) / mo;
+        if (jac) {
+          Cx(r, sdot) = 1.0;
+          Cu(r, kFo) = dt / mo;
+          for (int w = 0; w < 2; ++w)
+            for (int b = 0; b < 3; ++b) Cu(r, trb::grf(w) + b) = -dt * on[w] * e_o_[b] / mo;
+        }
+        break;
+      }
+      case Row::ObjectSlip: {
+        double Nn = mo * grav;
+        for (int w = 0; w < 2; ++w) Nn += on[w] * u[trb::grf(w) + 2];
+        c[r] = u[kFo] + s.value * muo * Nn;
+        if (jac) {
+          Cu(r, kFo) = 1.0;
+          for (int w = 0; w < 2; ++w) Cu(r, trb::grf(w) + 2) = s.value * muo * on[w];
+        }
+        break;
+      }
+      default:
+        return false;
+    }
+  }
+  return true;
+}
+
+bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
+                                  ocp::VecRef gv, ocp::MatRef Gx, ocp::MatRef Gu, bool jac) {
+  const int n = nIn_[k];
+  if (n == 0) return true;
+  const double* p = p_[k].data();
+  bool need_fl = false, need_kin = false;
+  for (int r = 0; r < n; ++r) {
+    const Row kind = inRow_[k][r].kind;
+    need_fl |= kind == Row::FrictionFace || kind == Row::NormalMax;
+    need_kin |= kind == Row::Clearance;
+  }
+  if (need_fl) {
+    if (jac) {
+      if (trbo_)
+        g::trbo1d_contact_force_local_jac(x.data(), u.data(), p, fl_.data(), fl_x_.data(),
+                                          fl_u_.data());
+      else
+        g::trb_contact_force_local_jac(x.data(), u.data(), p, fl_.data(), fl_x_.data(),
+                                       fl_u_.data());
+    } else {
+      if (trbo_)
+        g::trbo1d_contact_force_local(x.data(), u.data(), p, fl_.data());
+      else
+        g::trb_contact_force_local(x.data(), u.data(), p, fl_.data());
+    }
+  }
+  if (need_kin) {
+    if (jac) {
+      if (trbo_)
+        g::trbo1d_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
+      else
+        g::trb_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
+    } else {
+      if (trbo_)
+        g::trbo1d_contact_kinematics(x.data(), p, kin_.data());
+      else
+        g::trb_contact_kinematics(x.data(), p, kin_.data());
+    }
+  }
+  const double dt = cfg_.dt, mo = params_.object_mass_kg, muo = cfg_.limits.mu_object_ground,
+               grav = params_.gravity_mps2;
+  const int sdot = velOff_ + kObjIdx;
+  const bool has_u = k < N_;
+  double on[2] = {p[g::kPOnObject0], p[g::kPOnObject1]};
+  for (int r = 0; r < n; ++r) {
+    const RowSpec& s = inRow_[k][r];
+    const int i = s.wheel;
+    if (jac) {
+      Gx.row(r).setZero();
+      if (has_u) Gu.row(r).setZero();
+    }
+    switch (s.kind) {
+      case Row::FrictionFace: {
+        const int t = s.comp < 2 ? 0 : 1;                  // tangential axis x or y
+        const double sg = (s.comp % 2 == 0) ? 1.0 : -1.0;  // +l_t or -l_t
+        const int rt = 3 * i + t, rz = 3 * i + 2;
+        gv[r] = sg * fl_[rt] - s.value * fl_[rz];
+        if (jac) {
+          Gx.row(r) = sg * fl_x_.row(rt) - s.value * fl_x_.row(rz);
+          Gu.row(r) = sg * fl_u_.row(rt) - s.value * fl_u_.row(rz);
+        }
+        break;
+      }
+      case Row::NormalMax:
+        gv[r] = fl_[3 * i + 2] - s.value;
+        if (jac) {
+          Gx.row(r) = fl_x_.row(3 * i + 2);
+          Gu.row(r) = fl_u_.row(3 * i + 2);
+        }
+        break;
+      case Row::Clearance:
+        gv[r] = s.value - kin_[kKinBlock * i + kKinPc + 2];
+        if (jac) Gx.row(r) = -kin_x_.row(kKinBlock * i + kKinPc + 2);
+        break;
+      case Row::CoulombStick: {
+        double Nn = mo * grav;
+        for (int w = 0; w < 2; ++w) Nn += on[w] * u[trb::grf(w) + 2];
+        const double sg = static_cast<double>(s.comp);
+        gv[r] = sg * u[kFo] - muo * Nn;
+        if (jac) {
+          Gu(r, kFo) = sg;
+          for (int w = 0; w < 2; ++w) Gu(r, trb::grf(w) + 2) = -muo * on[w];
+        }
+        break;
+      }
+      case Row::SlipDirection: {
+        double lr = 0.0;
+        for (int w = 0; w < 2; ++w) lr += on[w] * e_o_.dot(u.segment<3>(trb::grf(w)));
+        const double sdn = x[sdot] + dt * (u[kFo] - lr) / mo;
+        gv[r] = -s.value * sdn;
+        if (jac) {
+          Gx(r, sdot) = -s.value;
+          Gu(r, kFo) = -s.value * dt / mo;
+          for (int w = 0; w < 2; ++w)
+            for (int b = 0; b < 3; ++b)
+              Gu(r, trb::grf(w) + b) = s.value * dt * on[w] * e_o_[b] / mo;
+        }
+        break;
+      }
+      default:
+        return false;
+    }
+  }
+  return true;
+}
+
+void NmpcStageModel::rowSparsity(const RowSpec& s, Eigen::Ref<ocp::BoolMatrix> Px,
+                                 Eigen::Ref<ocp::BoolMatrix> Pu, int r, bool has_u) const {
+  Px.row(r).setConstant(false);
+  if (has_u) Pu.row(r).setConstant(false);
+  const int i = s.wheel;
+  const int sdot = velOff_ + kObjIdx;
+  // the OnObject flags are values, not structure: mark both wheels' forces
+  auto objectGrf = [&](bool all) {
+    for (int w = 0; w < 2; ++w)
+      for (int b = all ? 0 : 2; b < 3; ++b) Pu(r, trb::grf(w) + b) = true;
+  };
+  switch (s.kind) {
+    case Row::RollingContact:
+      Px.row(r) = accPx_.row(3 * i + s.comp);
+      Pu.row(r) = accPu_.row(3 * i + s.comp);
+      break;
+    case Row::SwingForce:
+      Pu(r, trb::grf(i) + s.comp) = true;
+      break;
+    case Row::TouchdownVel:
+      Px.row(r) = kinPx_.row(kKinBlock * i + kKinVc + s.comp);
+      if (s.value != 0.0) Px(r, sdot) = true;
+      break;
+    case Row::TouchdownHeight:
+    case Row::Clearance:
+      Px.row(r) = kinPx_.row(kKinBlock * i + kKinPc + 2);
+      break;
+    case Row::ObjectStick:
+    case Row::SlipDirection:
+      Px(r, sdot) = true;
+      Pu(r, kFo) = true;
+      objectGrf(true);
+      break;
+    case Row::ObjectSlip:
+    case Row::CoulombStick:
+      Pu(r, kFo) = true;
+      objectGrf(false);
+      break;
+    case Row::FrictionFace: {
+      const int t = s.comp < 2 ? 0 : 1;
+      Px.row(r) = flPx_.row(3 * i + t).array() || flPx_.row(3 * i + 2).array();
+      Pu.row(r) = flPu_.row(3 * i + t).array() || flPu_.row(3 * i + 2).array();
+      break;
+    }
+    case Row::NormalMax:
+      Px.row(r) = flPx_.row(3 * i + 2);
+      Pu.row(r) = flPu_.row(3 * i + 2);
+      break;
+  }
+}
+
+void NmpcStageModel::constraintSparsity(int k, Eigen::Ref<ocp::BoolMatrix> Cx,
+                                        Eigen::Ref<ocp::BoolMatrix> Cu,
+                                        Eigen::Ref<ocp::BoolMatrix> Gx,
+                                        Eigen::Ref<ocp::BoolMatrix> Gu) const {
+  const bool has_u = k < N_;
+  for (int r = 0; r < nEq_[k]; ++r) rowSparsity(eqRow_[k][r], Cx, Cu, r, has_u);
+  for (int r = 0; r < nIn_[k]; ++r) rowSparsity(inRow_[k][r], Gx, Gu, r, has_u);
+}
+
+void NmpcStageModel::dynamicsSparsity(int, Eigen::Ref<ocp::BoolMatrix> A,
+                                      Eigen::Ref<ocp::BoolMatrix> B) const {
+  A.setConstant(false);
+  B.setConstant(false);
+  for (int i = 0; i < nq_; ++i) {
+    A(i, i) = true;
+    A(i, nq_ + i) = true;
+    A(nq_ + i, nq_ + i) = true;
+  }
+  for (int j = 0; j < nx_; ++j)
+    for (int i = 0; i < nq_; ++i)
+      if (qddPx_(i, j)) A(i, j) = A(nq_ + i, j) = true;
+  for (int j = 0; j < nu_; ++j)
+    for (int i = 0; i < nq_; ++i)
+      if (qddPu_(i, j)) B(i, j) = B(nq_ + i, j) = true;
+}
+
+}  // namespace pedi

@@ -1,0 +1,1 @@
+pedi_add_gtest(test_nmpc_explore SOURCES test_nmpc_explore.cpp)
