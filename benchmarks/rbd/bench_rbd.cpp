@@ -1,11 +1,17 @@
 // One full rigid-body update for Tron1 per tick: FK + CRBA + RNEA + both wheels' rolling-contact
 // Jacobians and Jdot*v (WheelContact::compute), the work the WBC does every 1.25 ms.
+// With MuJoCo, BM_MujocoSameQuantitiesTron1 times MuJoCo 2.2.2 on the same robot in the same run
+// (it does less: no contact-point Jdot*v).
 // Run pinned: taskset -c 1 ./bench_rbd --benchmark_repetitions=5
 // --benchmark_report_aggregates_only=true
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <string>
+#include <vector>
+#ifdef PEDI_BENCH_HAS_MUJOCO
+#include <mujoco/mujoco.h>
+#endif
 
 #include "pedi/rbd/algorithms.hpp"
 #include "pedi/rbd/robot_model.hpp"
@@ -92,6 +98,44 @@ void BM_RbdTwoWheelContacts(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_RbdTwoWheelContacts)->Unit(benchmark::kMicrosecond);
+
+#ifdef PEDI_BENCH_HAS_MUJOCO
+// The same quantities from MuJoCo on the project MJCF (same robot): kinematics, composite
+// inertia, dense mass matrix, velocities, bias forces, two wheel-centre Jacobians.
+void BM_MujocoSameQuantitiesTron1(benchmark::State& state) {
+  Setup s;
+  char err[512] = {0};
+  const std::string path = std::string(PEDI_SOURCE_DIR) + "/models/tron1/tron1.xml";
+  mjModel* m = mj_loadXML(path.c_str(), nullptr, err, sizeof(err));
+  if (!m) {
+    state.SkipWithError(err);
+    return;
+  }
+  mjData* d = mj_makeData(m);
+  for (int i = 0; i < m->nq; ++i) d->qpos[i] = s.q(i);
+  for (int i = 0; i < m->nv; ++i) d->qvel[i] = s.v(i);
+  std::vector<mjtNum> fullM(m->nv * m->nv), jacp(3 * m->nv), jacp2(3 * m->nv);
+  const int wl = mj_name2id(m, mjOBJ_BODY, "wheel_L_Link");
+  const int wr = mj_name2id(m, mjOBJ_BODY, "wheel_R_Link");
+  for (auto _ : state) {
+    mj_kinematics(m, d);
+    mj_comPos(m, d);
+    mj_crb(m, d);
+    mj_fullM(m, fullM.data(), d->qM);
+    mj_comVel(m, d);
+    mj_rne(m, d, 0, d->qfrc_bias);
+    mj_jacBody(m, d, jacp.data(), nullptr, wl);
+    mj_jacBody(m, d, jacp2.data(), nullptr, wr);
+    benchmark::DoNotOptimize(fullM.data());
+    benchmark::DoNotOptimize(jacp.data());
+    benchmark::DoNotOptimize(jacp2.data());
+    benchmark::ClobberMemory();
+  }
+  mj_deleteData(d);
+  mj_deleteModel(m);
+}
+BENCHMARK(BM_MujocoSameQuantitiesTron1)->Unit(benchmark::kMicrosecond);
+#endif
 
 }  // namespace
 

@@ -6,7 +6,9 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <fstream>
 #include <random>
+#include <sstream>
 #include <stdexcept>
 #include <string>
 
@@ -457,6 +459,40 @@ TEST(RbdTrbParams, Tron1UrdfGivesTron1Params) {
                   .maxCoeff(),
               tol);
   }
+}
+
+// Another robot's URDF: change the wheel cylinder radius, the wheel mass and the abad offset
+// in the text; the parameters follow (radius from the collision cylinder, spin inertia about
+// the axle through the joint origin, lateral offset from the joint placements).
+TEST(RbdTrbParams, FollowsTheUrdf) {
+  std::ifstream f(test::tron1UrdfPath());
+  std::stringstream ss;
+  ss << f.rdbuf();
+  std::string xml = ss.str();
+  auto replaceAll = [&](const std::string& from, const std::string& to) {
+    int n = 0;
+    for (std::size_t p = xml.find(from); p != std::string::npos;
+         p = xml.find(from, p + to.size())) {
+      xml.replace(p, from.size(), to);
+      ++n;
+    }
+    return n;
+  };
+  ASSERT_EQ(replaceAll("radius=\"0.127\"", "radius=\"0.15\""), 2);
+  ASSERT_EQ(replaceAll("<mass value=\"1.08\"/>", "<mass value=\"2.0\"/>"), 2);
+  // hip joint lateral offset 0.0205 -> 0.03 (both sides): delta = 0.03 - 0.0205 + 0.0435
+  ASSERT_EQ(replaceAll("xyz=\"-0.077 0.0205 0\"", "xyz=\"-0.077 0.03 0\""), 1);
+  ASSERT_EQ(replaceAll("xyz=\"-0.077 -0.0205 0\"", "xyz=\"-0.077 -0.03 0\""), 1);
+  const RobotModel m = RobotModel::fromUrdfString(xml);
+  const TrbParams p = TrbParams::fromUrdf(m);
+  const TrbParams t = TrbParams::tron1();
+  EXPECT_DOUBLE_EQ(p.wheel_radius_m, 0.15);
+  EXPECT_NEAR(p.wheel_mass_kg, t.wheel_mass_kg + 0.92, 1e-12);
+  EXPECT_NEAR(p.wheel_spin_inertia_kgm2, 0.00974272 + 2.0 * (0.00003 * 0.00003 + 0.00002 * 0.00002),
+              1e-15);
+  EXPECT_NEAR(p.wheel_lateral_offset_m[0], 0.03 - 0.0205 + 0.0435, 1e-12);
+  EXPECT_NEAR(p.wheel_lateral_offset_m[1], -(0.03 - 0.0205 + 0.0435), 1e-12);
+  EXPECT_NEAR(p.torso_mass_kg, t.torso_mass_kg, 1e-12);
 }
 
 TEST(RbdTrbParams, RadiusOverrideAndMissingLinks) {
