@@ -636,8 +636,10 @@ struct RiccatiIpmSolver::Impl {
       const Vars& v = cur[k];
       const int n = ni(k);
       if (w.ng > 0) {
-        w.ds.head(w.ng).noalias() = -(ev[k].G.topRows(w.ng).leftCols(w.nu) * w.du);
-        w.ds.head(w.ng).noalias() -= ev[k].G.topRows(w.ng).rightCols(nx) * w.dx;
+        auto dsg = w.ds.head(w.ng);
+        dsg.noalias() = ev[k].G.topRows(w.ng).rightCols(nx) * w.dx;
+        if (w.nu > 0) dsg.noalias() += ev[k].G.topRows(w.ng).leftCols(w.nu) * w.du;
+        dsg = -dsg;
       }
       for (int j = 0; j < w.nb; ++j) {
         const int idx = w.bidx[j];
@@ -1018,11 +1020,21 @@ struct RiccatiIpmSolver::Impl {
     prob.x0 = x0;
     wk[0].tx = x0 - cur[0].x;
     forward(wk[0].tx);
+    // Full Newton step on x, u and the equality multipliers (so that u_0 is the step's
+    // feedback law at x0); slacks and inequality multipliers are kept positive componentwise.
     const double tau = std::max(opt.tau_min, 1.0 - mu);
-    double amax, az;
-    fractionToBoundary(tau, amax, az);
-    makeTrial(amax);
-    acceptTrial(amax, az, mu);
+    for (int k = 0; k <= N; ++k) {
+      Work& w = wk[k];
+      Vars& v = cur[k];
+      v.x += w.dx;
+      if (w.nu > 0) v.u += w.du;
+      v.lam = w.lamN;
+      if (w.nc > 0) v.mu.head(w.nc) = w.muN.head(w.nc);
+      for (int i = 0; i < ni(k); ++i) {
+        v.s[i] = std::max(v.s[i] + w.ds[i], (1.0 - tau) * v.s[i]);
+        v.z[i] = std::max(v.z[i] + w.dz[i], (1.0 - tau) * v.z[i]);
+      }
+    }
     prepared = false;
     writeSolution();
     st.iterations = 1;

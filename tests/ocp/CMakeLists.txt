@@ -1,2 +1,4 @@
 pedi_add_gtest(test_ocp_riccati SOURCES test_ocp_riccati.cpp)
 pedi_add_gtest(test_ocp_vs_ipopt SOURCES test_ocp_vs_ipopt.cpp)
+pedi_add_gtest(test_ocp_robustness SOURCES test_ocp_robustness.cpp)
+pedi_add_gtest(test_ocp_alloc SOURCES test_ocp_alloc.cpp LIBS pedi_test_alloc)

@@ -162,14 +162,18 @@ class WheeledPlanarModel : public StageModel {
   }
 
   /// A ready problem: accelerate from rest to vx_ref, raise the torso (leg-length limit active).
-  static OcpProblem makeProblem(int N, double vx_ref = 1.0) {
+  /// With `mpc`, a shift-invariant variant for closed-loop use: no swing phase, no waypoint,
+  /// velocity (not position) tracking in x.
+  static OcpProblem makeProblem(int N, double vx_ref = 1.0, bool mpc = false) {
     auto model = std::make_shared<WheeledPlanarModel>(N);
+    if (mpc) model->swing_begin = model->swing_end = model->waypoint = -1;
     OcpProblem p(N, model);
     Eigen::VectorXd x0(kNx);
     x0 << 0.0, 0.5, 0.0, 0.0, 0.1, 0.0, 0.0, 0.0, 0.0, 0.0;
     p.x0 = x0;
     Eigen::VectorXd q(kNx);
     q << 1.0, 50.0, 20.0, 1.0, 50.0, 10.0, 1.0, 1.0, 10.0, 10.0;
+    if (mpc) q[0] = q[3] = 0.0;
     Eigen::VectorXd r(kNu);
     r << 1e-3, 1e-3, 1e-2, 1e-3, 1e-3;
     for (int k = 0; k <= N; ++k) {
@@ -203,13 +207,14 @@ class MassChainModel : public StageModel {
   double m = 1.0, kspring = 50.0, L0 = 0.25, damp = 0.5, g = 9.81, dt = 0.02, Lmax = 0.32, mu = 0.6,
          fric_offset = 15.0;
   int N;
+  int phase = 0;  ///< time shift of the contact schedule (an MPC advances it by one per step)
 
   explicit MassChainModel(int N_) : StageModel(kNx, kNu), N(N_) {}
 
   /// Masses in "contact" (acceleration equality) at stage k: masses [first, kM).
   int contactFirst(int k) const {
     if (k >= N) return kM;
-    return (k % 10) < 6 ? 4 : 6;  // 3 masses (6 rows) or 1 mass (2 rows)
+    return ((k + phase) % 10) < 6 ? 4 : 6;  // 3 masses (6 rows) or 1 mass (2 rows)
   }
 
   // Spring force on mass j from the spring to its predecessor (anchor for j = 0):
@@ -282,10 +287,8 @@ class MassChainModel : public StageModel {
     return true;
   }
 
-  int maxEqualities(int k) const override {
-    if (k == N) return 2;
-    return 2 * (kM - contactFirst(k));
-  }
+  int maxEqualities(int k) const override { return k == N ? 2 : 6; }
+  int numEqualities(int k) const override { return k == N ? 2 : 2 * (kM - contactFirst(k)); }
   bool equalities(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef c, MatRef Cx, MatRef Cu,
                   bool jac) override {
     if (jac) {

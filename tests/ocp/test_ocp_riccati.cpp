@@ -212,3 +212,17 @@ TEST(RiccatiIpmDebug, Verbose) {
   RiccatiIpmSolver solver(p, o);
   solver.solve();
 }
+
+TEST(RiccatiIpmDebug, VerboseWarm) {
+  if (!std::getenv("PEDI_OCP_VERBOSE")) GTEST_SKIP();
+  OcpProblem p = MassChainModel::makeProblem(25);
+  RiccatiIpmSolver::Options o;
+  RiccatiIpmSolver solver(p, o);
+  solver.solve();
+  p.x0 = solver.solution().x[1];
+  p.x0.segment(14, 14).array() += std::atof(std::getenv("PEDI_OCP_VERBOSE"));
+  static_cast<MassChainModel&>(p.model()).phase = 1;
+  solver.shift();
+  solver.options().print_level = 1;
+  solver.solve();
+}

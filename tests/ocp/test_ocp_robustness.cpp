@@ -1,0 +1,251 @@
+// Warm start, real-time iteration, limits and bad input for the Riccati IPM (and Ipopt where it
+// applies): statuses, never a crash or an exception.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "ocp/ocp_test_problems.hpp"
+#include "ocp/ocp_test_utils.hpp"
+#include "pedi/solvers/ipopt_ocp_solver.hpp"
+#include "pedi/solvers/riccati_ipm_solver.hpp"
+
+using namespace pedi::ocp;
+using namespace pedi::ocp::testing;
+
+namespace {
+const double kNan = std::numeric_limits<double>::quiet_NaN();
+
+// Next MPC step of the mass chain: measured state = predicted x_1 plus a disturbance, the
+// contact schedule advanced by one stage.
+void advanceChain(OcpProblem& p, const OcpSolution& s, double disturbance) {
+  p.x0 = s.x[1];
+  p.x0.segment(14, 14).array() += disturbance;
+  static_cast<MassChainModel&>(p.model()).phase += 1;
+}
+}  // namespace
+
+TEST(OcpWarmStart, ShiftedWarmStartNeedsFewerIterations) {
+  OcpProblem p = MassChainModel::makeProblem(25);
+  RiccatiIpmSolver s(p);
+  ASSERT_EQ(s.solve(), SolverStatus::Solved);
+  advanceChain(p, s.solution(), 0.02);
+  // cold reference on the new problem
+  RiccatiIpmSolver cold(p);
+  ASSERT_EQ(cold.solve(), SolverStatus::Solved);
+  s.shift();
+  ASSERT_EQ(s.solve(), SolverStatus::Solved);
+  std::printf("cold %d iterations, warm %d iterations\n", cold.stats().iterations,
+              s.stats().iterations);
+  EXPECT_LT(s.stats().iterations, cold.stats().iterations);
+  EXPECT_LE(relativeDifference(s.solution(), cold.solution()), 1e-6);
+}
+
+TEST(OcpWarmStart, SetInitialGuessFromIpoptSolution) {
+  OcpProblem p = WheeledPlanarModel::makeProblem(30);
+  IpoptOcpSolver ip(p);
+  ASSERT_EQ(ip.solve(), SolverStatus::Solved);
+  RiccatiIpmSolver cold(p);
+  ASSERT_EQ(cold.solve(), SolverStatus::Solved);
+  RiccatiIpmSolver s(p);
+  s.setInitialGuess(ip.solution());
+  ASSERT_EQ(s.solve(), SolverStatus::Solved);
+  EXPECT_LT(s.stats().iterations, cold.stats().iterations);
+  EXPECT_LE(relativeDifference(s.solution(), ip.solution()), 1e-5);
+}
+
+// Closed loop on the wheeled model: RTI (shift, prepare, feedback) versus a fully converged
+// MPC at every step. The RTI trajectory tracks the fully solved one.
+TEST(OcpRti, RealTimeIterationTracksFullSolve) {
+  const int N = 30, steps = 40;
+  OcpProblem p_full = WheeledPlanarModel::makeProblem(N, 1.0, true);
+  OcpProblem p_rti = WheeledPlanarModel::makeProblem(N, 1.0, true);
+  WheeledPlanarModel plant(N);
+  RiccatiIpmSolver full(p_full);
+  RiccatiIpmSolver rti(p_rti);
+  if (std::getenv("PEDI_MU_RTI")) rti.options().mu_rti = std::atof(std::getenv("PEDI_MU_RTI"));
+  ASSERT_EQ(full.solve(), SolverStatus::Solved);
+  rti.setInitialGuess(full.solution());
+  Eigen::VectorXd x_full = p_full.x0, x_rti = p_rti.x0, xn(10);
+  Eigen::MatrixXd A(10, 10), B(10, 5);
+  double max_dev = 0.0;
+  for (int t = 0; t < steps; ++t) {
+    // full solve
+    p_full.x0 = x_full;
+    ASSERT_EQ(full.solve(), SolverStatus::Solved) << "step " << t;
+    const Eigen::VectorXd u_full = full.solution().u[0];
+    full.shift();
+    // RTI
+    ASSERT_EQ(rti.prepare(), SolverStatus::Solved) << "step " << t;
+    ASSERT_EQ(rti.feedback(x_rti), SolverStatus::Solved) << "step " << t;
+    const Eigen::VectorXd u_rti = rti.solution().u[0];
+    if (std::getenv("PEDI_OCP_VERBOSE"))
+      std::printf("viol %.3e  ", maxViolation(p_rti, rti.solution()));
+    rti.shift();
+    // the plant stays in stance (k = 0 of the model's schedule)
+    plant.dynamics(0, x_full, u_full, xn, A, B, false);
+    x_full = xn;
+    plant.dynamics(0, x_rti, u_rti, xn, A, B, false);
+    x_rti = xn;
+    // horizontal positions are not penalised (velocity tracking): compare the other states
+    Eigen::VectorXd dev = x_rti - x_full;
+    dev[0] = dev[3] = 0.0;
+    max_dev = std::max(max_dev, dev.lpNorm<Eigen::Infinity>());
+    if (std::getenv("PEDI_OCP_VERBOSE"))
+      std::printf("t %d dev %.3e du %.3e vx %.3f %.3f\n", t, dev.lpNorm<Eigen::Infinity>(),
+                  (u_rti - u_full).lpNorm<Eigen::Infinity>(), x_rti[5], x_full[5]);
+  }
+  std::printf("RTI vs full: max state deviation %.3e, vx %.3f vs %.3f\n", max_dev, x_rti[5],
+              x_full[5]);
+  EXPECT_LE(max_dev, 0.05);
+  EXPECT_NEAR(x_rti[5], x_full[5], 0.02);
+  EXPECT_GT(x_full[5], 0.5);  // it accelerates towards the 1 m/s reference
+}
+
+TEST(OcpRti, FeedbackRejectsBadState) {
+  OcpProblem p = WheeledPlanarModel::makeProblem(20);
+  RiccatiIpmSolver s(p);
+  ASSERT_EQ(s.prepare(), SolverStatus::Solved);
+  Eigen::VectorXd bad = p.x0;
+  bad[2] = kNan;
+  EXPECT_EQ(s.feedback(bad), SolverStatus::InvalidInput);
+  EXPECT_EQ(s.feedback(Eigen::VectorXd::Zero(3)), SolverStatus::InvalidInput);
+  EXPECT_EQ(s.feedback(p.x0), SolverStatus::Solved);  // still prepared
+  EXPECT_TRUE(s.solution().u[0].allFinite());
+  EXPECT_EQ(s.feedback(p.x0), SolverStatus::NumericalFailure);  // needs a new prepare()
+}
+
+TEST(OcpLimits, IterationAndTimeLimitsReturnBestIterate) {
+  OcpProblem p = MassChainModel::makeProblem(25);
+  RiccatiIpmSolver::Options o;
+  o.max_iterations = 3;
+  RiccatiIpmSolver s(p, o);
+  EXPECT_EQ(s.solve(), SolverStatus::MaxIterations);
+  EXPECT_EQ(s.stats().iterations, 3);
+  for (const auto& x : s.solution().x) EXPECT_TRUE(x.allFinite());
+  s.reset();
+  s.options().max_iterations = 100;
+  s.options().time_limit_s = 0.0;
+  EXPECT_EQ(s.solve(), SolverStatus::TimeLimit);
+  for (const auto& u : s.solution().u) EXPECT_TRUE(u.allFinite());
+}
+
+TEST(OcpInvalidInput, NanStateWrongSizesBadBounds) {
+  for (int backend = 0; backend < 2; ++backend) {
+    OcpProblem p = WheeledPlanarModel::makeProblem(20);
+    auto s = makeOcpSolver(backend ? SolverBackend::Ipopt : SolverBackend::RiccatiIpm, p);
+    const Eigen::VectorXd x0 = p.x0;
+    p.x0[1] = kNan;
+    EXPECT_EQ(s->solve(), SolverStatus::InvalidInput) << s->name();
+    p.x0 = Eigen::VectorXd::Zero(4);
+    EXPECT_EQ(s->solve(), SolverStatus::InvalidInput) << s->name();
+    p.x0 = x0;
+    p.cost[3].x_ref.resize(3);
+    EXPECT_EQ(s->solve(), SolverStatus::InvalidInput) << s->name();
+    p.cost[3].x_ref = x0;
+    p.u_lb[2][0] = 5.0;
+    p.u_ub[2][0] = 4.0;
+    EXPECT_EQ(s->solve(), SolverStatus::InvalidInput) << s->name();
+    p.u_ub[2][0] = 6.0;
+    p.cost[4].Q(0, 0) = std::numeric_limits<double>::infinity();
+    EXPECT_EQ(s->solve(), SolverStatus::InvalidInput) << s->name();
+    p.cost[4].Q(0, 0) = 1.0;
+    EXPECT_EQ(s->solve(), SolverStatus::Solved) << s->name();
+  }
+}
+
+namespace {
+// The wheeled model with an extra, contradictory inequality pair on one stage
+// (fz <= 50 and fz >= 60), or a state-only equality at stage 0 that x0 violates.
+class InfeasibleWheeled : public WheeledPlanarModel {
+ public:
+  int mode;
+  InfeasibleWheeled(int N, int m) : WheeledPlanarModel(N), mode(m) {}
+  int maxInequalities(int k) const override {
+    return WheeledPlanarModel::maxInequalities(k) + (mode == 0 && k == 5 ? 2 : 0);
+  }
+  bool inequalities(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef g, MatRef Gx,
+                    MatRef Gu, bool jac) override {
+    const int n0 = WheeledPlanarModel::maxInequalities(k);
+    WheeledPlanarModel::inequalities(k, x, u, g.head(n0), Gx.topRows(n0), Gu.topRows(n0), jac);
+    if (mode == 0 && k == 5) {
+      g[n0] = u[1] - 50.0;
+      g[n0 + 1] = 60.0 - u[1];
+      if (jac) {
+        Gx.bottomRows(2).setZero();
+        Gu.bottomRows(2).setZero();
+        Gu(n0, 1) = 1.0;
+        Gu(n0 + 1, 1) = -1.0;
+      }
+    }
+    return true;
+  }
+  int maxEqualities(int k) const override {
+    return WheeledPlanarModel::maxEqualities(k) + (mode == 1 && k == 0 ? 1 : 0);
+  }
+  bool equalities(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef c, MatRef Cx, MatRef Cu,
+                  bool jac) override {
+    const int n0 = WheeledPlanarModel::maxEqualities(k);
+    WheeledPlanarModel::equalities(k, x, u, c.head(n0), Cx.topRows(n0), Cu.topRows(n0), jac);
+    if (mode == 1 && k == 0) {
+      c[n0] = x[1] - 0.8;  // torso height at stage 0 (x0 has 0.5)
+      if (jac) {
+        Cx.row(n0).setZero();
+        Cu.row(n0).setZero();
+        Cx(n0, 1) = 1.0;
+      }
+    }
+    return true;
+  }
+};
+
+OcpProblem infeasibleProblem(int mode) {
+  OcpProblem base = WheeledPlanarModel::makeProblem(20);
+  OcpProblem p(20, std::make_shared<InfeasibleWheeled>(20, mode));
+  p.cost = base.cost;
+  p.u_lb = base.u_lb;
+  p.u_ub = base.u_ub;
+  p.x_lb = base.x_lb;
+  p.x_ub = base.x_ub;
+  p.x0 = base.x0;
+  return p;
+}
+}  // namespace
+
+TEST(OcpInfeasible, ContradictoryInequalitiesGiveStatus) {
+  OcpProblem p = infeasibleProblem(0);
+  RiccatiIpmSolver s(p);
+  const SolverStatus st = s.solve();
+  std::printf("riccati: %s after %d iterations\n", toString(st), s.stats().iterations);
+  EXPECT_NE(st, SolverStatus::Solved);
+  for (const auto& x : s.solution().x) EXPECT_TRUE(x.allFinite());
+  IpoptOcpSolver ip(p);
+  const SolverStatus si = ip.solve();
+  std::printf("ipopt: %s\n", toString(si));
+  EXPECT_NE(si, SolverStatus::Solved);
+}
+
+TEST(OcpInfeasible, StateEqualityViolatedByInitialStateGivesStatus) {
+  OcpProblem p = infeasibleProblem(1);
+  RiccatiIpmSolver s(p);
+  const SolverStatus st = s.solve();
+  std::printf("riccati: %s after %d iterations\n", toString(st), s.stats().iterations);
+  EXPECT_EQ(st, SolverStatus::LocalInfeasibility);
+  for (const auto& x : s.solution().x) EXPECT_TRUE(x.allFinite());
+  IpoptOcpSolver ip(p);
+  EXPECT_NE(ip.solve(), SolverStatus::Solved);
+}
+
+// Constraint counts may change between solves without reallocation.
+TEST(OcpStageDims, ActiveEqualityCountsChangeBetweenSolves) {
+  OcpProblem p = MassChainModel::makeProblem(20);
+  RiccatiIpmSolver s(p);
+  IpoptOcpSolver ip(p);
+  for (int phase = 0; phase < 3; ++phase) {
+    static_cast<MassChainModel&>(p.model()).phase = 3 * phase;
+    ASSERT_EQ(s.solve(), SolverStatus::Solved) << phase;
+    ASSERT_EQ(ip.solve(), SolverStatus::Solved) << phase;
+    EXPECT_LE(relativeDifference(s.solution(), ip.solution()), 1e-5) << phase;
+    EXPECT_LE(maxViolation(p, s.solution()), 1e-6);
+  }
+}
