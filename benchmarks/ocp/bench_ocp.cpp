@@ -32,7 +32,9 @@ struct Scenario {
     previous = s.solution();
     x_next = previous.x[1];
     // model mismatch / disturbance: the measured state differs from the prediction
-    x_next.segment(14, 14).array() += 0.05;
+    x_next.segment(14, 14).array() += 0.02;
+    // the next MPC step: the contact schedule moves one stage
+    static_cast<MassChainModel&>(problem.model()).phase = 1;
   }
   // the previous solution shifted by one stage (what the MPC warm-starts from)
   OcpSolution shifted() const {

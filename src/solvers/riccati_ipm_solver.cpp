@@ -58,6 +58,8 @@ struct RiccatiIpmSolver::Impl {
     MatrixXd Gs;             // sqrt(sig) G (ng_max x nv)
     VectorXd tx;             // nx scratch
     MatrixXd PBA;            // nx x nv
+    MatrixXd Lp;             // Cholesky factor of P_{k+1}
+    VectorXd hg;             // gradient of the stage problem
     MatrixXd Ha;             // augmented [H h; h' 0] (nv+1)^2 in original order
     MatrixXd Hp;             // permuted Ha
     MatrixXd E;              // constraint rows m_max x (nv+1)
@@ -149,6 +151,8 @@ struct RiccatiIpmSolver::Impl {
       w.Gs = MatrixXd::Zero(w.ng_max, w.nv);
       w.tx = VectorXd::Zero(nx);
       w.PBA = MatrixXd::Zero(nx, w.nv);
+      w.Lp = MatrixXd::Zero(nx, nx);
+      w.hg = VectorXd::Zero(w.nv);
       w.Ha = MatrixXd::Zero(w.nv + 1, w.nv + 1);
       w.Hp = MatrixXd::Zero(w.nv + 1, w.nv + 1);
       w.E = MatrixXd::Zero(std::max(w.m_max, 1), w.nv + 1);
@@ -368,7 +372,8 @@ struct RiccatiIpmSolver::Impl {
       }
       if (w.ng > 0) {
         w.Gs.topRows(w.ng) = w.sig.head(w.ng).cwiseSqrt().asDiagonal() * e.G.topRows(w.ng);
-        w.H.noalias() += w.Gs.topRows(w.ng).transpose() * w.Gs.topRows(w.ng);
+        // lower triangle only (the recursion reads the lower triangle of H)
+        w.H.selfadjointView<Eigen::Lower>().rankUpdate(w.Gs.topRows(w.ng).transpose());
         w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
       }
       for (int j = 0; j < w.nb; ++j) {
@@ -420,7 +425,7 @@ struct RiccatiIpmSolver::Impl {
     // terminal stage
     {
       Work& w = wk[N];
-      w.P = w.H;
+      w.P = w.H.selfadjointView<Eigen::Lower>();
       w.P.diagonal().array() += delta;
       w.p = w.h;
       w.m = w.nc;
@@ -443,16 +448,27 @@ struct RiccatiIpmSolver::Impl {
       const Eval& e = ev[k];
       const int nv = w.nv;
       // Ha = [H + BA' P BA, h + BA'(P b + p); ., 0]
-      w.PBA.noalias() = wn.P * e.BA;
+      // (lower triangles only; P = L L' makes BA' P BA a symmetric rank-nx update)
       auto Hbar = w.Ha.topLeftCorner(nv, nv);
-      Hbar = w.H;
+      Hbar.triangularView<Eigen::Lower>() = w.H;
       Hbar.diagonal().array() += delta;
-      Hbar.noalias() += e.BA.transpose() * w.PBA;
-      w.tx = wn.p;
-      w.tx.noalias() += wn.P * w.b;
-      w.Ha.col(nv).head(nv) = w.h;
-      w.Ha.col(nv).head(nv).noalias() += e.BA.transpose() * w.tx;
-      w.Ha.row(nv).head(nv) = w.Ha.col(nv).head(nv).transpose();
+      w.Lp = wn.P;
+      Eigen::Ref<MatrixXd> Lr(w.Lp);
+      Eigen::LLT<Eigen::Ref<MatrixXd>> lltp(Lr);
+      w.hg = w.h;
+      w.hg.noalias() += e.BA.transpose() * wn.p;
+      if (lltp.info() == Eigen::Success) {
+        w.PBA.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * e.BA;
+        Hbar.selfadjointView<Eigen::Lower>().rankUpdate(w.PBA.transpose());
+        w.tx.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * w.b;
+        w.hg.noalias() += w.PBA.transpose() * w.tx;
+      } else {  // P only semidefinite
+        w.PBA.noalias() = wn.P * e.BA;
+        Hbar.noalias() += e.BA.transpose() * w.PBA;
+        w.tx.noalias() = wn.P * w.b;
+        w.hg.noalias() += e.BA.transpose() * w.tx;
+      }
+      w.Ha.row(nv).head(nv) = w.hg.transpose();
       w.Ha(nv, nv) = 0.0;
       // E = [C c; Gp' BA, Gp' b + gp]
       w.m_next = wn.mk;
@@ -515,7 +531,7 @@ struct RiccatiIpmSolver::Impl {
         const int pj = j < nu ? w.perm[j] : j;
         for (int i = 0; i < na; ++i) {
           const int pi = i < nu ? w.perm[i] : i;
-          w.Hp(i, j) = w.Ha(pi, pj);
+          w.Hp(i, j) = pi >= pj ? w.Ha(pi, pj) : w.Ha(pj, pi);
         }
       }
       const int rho = w.rho, n2 = na - rho, nz = nu - rho;
@@ -1145,7 +1161,7 @@ bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
   for (int k = 0; k <= N; ++k) {
     const auto& w = I.wk[k];
     const auto& e = I.ev[k];
-    out.H.push_back(w.H);
+    out.H.push_back(Eigen::MatrixXd(w.H.selfadjointView<Eigen::Lower>()));
     out.h.push_back(w.h);
     if (k < N) {
       out.A.push_back(e.BA.rightCols(nx));
