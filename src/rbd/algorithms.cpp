@@ -214,6 +214,17 @@ void update(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eig
   nonLinearEffects(model, data);
 }
 
+Eigen::Vector3d centerOfMass(const RobotModel& model, const RobotData& data) {
+  double m = 0.0;
+  Eigen::Vector3d h = Eigen::Vector3d::Zero();
+  const int nb = model.numBodies();
+  for (int i = 0; i < nb; ++i) {
+    m += data.inertia_O[i].m;
+    h += data.inertia_O[i].h;
+  }
+  return h / m;
+}
+
 Placement framePlacement(const RobotModel& model, const RobotData& data, int frame) {
   const Frame& f = model.frames()[frame];
   return data.oMb[f.body] * f.placement;

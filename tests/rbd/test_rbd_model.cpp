@@ -122,6 +122,29 @@ TEST(RbdModel, MassMatrixStructure) {
   }
 }
 
+// The COM and its Jacobian J_com = M.topRows(3) / m against the central difference.
+TEST(RbdModel, CenterOfMassAndItsJacobian) {
+  const RobotModel& m = tron1();
+  RobotData d(m);
+  std::mt19937 rng(23);
+  Eigen::VectorXd q, v, qp(m.nq()), qm(m.nq());
+  for (int t = 0; t < 10; ++t) {
+    test::randomState(m, rng, q, v);
+    update(m, d, q, v);
+    Eigen::Vector3d c = Eigen::Vector3d::Zero();
+    for (int b = 0; b < m.numBodies(); ++b) c += m.bodies()[b].inertial.mass * d.com_W[b];
+    EXPECT_LT((centerOfMass(m, d) - c / m.totalMass()).norm(), 1e-14);
+    const double h = 1e-6;
+    m.integrate(q, v, h, qp);
+    m.integrate(q, v, -h, qm);
+    RobotData dp(m), dm(m);
+    forwardKinematics(m, dp, qp, v);
+    forwardKinematics(m, dm, qm, v);
+    const Eigen::Vector3d vc = (centerOfMass(m, dp) - centerOfMass(m, dm)) / (2 * h);
+    EXPECT_LT((d.M.topRows<3>() * v / m.totalMass() - vc).norm(), 1e-7);
+  }
+}
+
 // q(t) = q0 (+) v t with constant v (the manifold integrator); FD of functions of q(t).
 template <class F>
 Eigen::MatrixXd centralDifference(const RobotModel& m, const Eigen::VectorXd& q,

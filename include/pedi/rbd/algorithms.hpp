@@ -23,6 +23,10 @@ void nonLinearEffects(const RobotModel& model, RobotData& data);
 void update(const RobotModel& model, RobotData& data, const Eigen::Ref<const Eigen::VectorXd>& q,
             const Eigen::Ref<const Eigen::VectorXd>& v);
 
+/// Whole-robot centre of mass in W (after forwardKinematics). Its Jacobian needs no extra work:
+/// with v's world-frame base linear velocity, J_com = M.topRows<3>() / totalMass() (after crba).
+Eigen::Vector3d centerOfMass(const RobotModel& model, const RobotData& data);
+
 /// Pose of a frame in W.
 Placement framePlacement(const RobotModel& model, const RobotData& data, int frame);
 /// [velocity of the frame origin in W; angular velocity in W].
