@@ -869,6 +869,7 @@ struct RiccatiIpmSolver::Impl {
     const double theta_min = 1e-4 * std::max(1.0, theta);
     double best_err = kInf, err = kInf;
     int ls_fail = 0, incons_count = 0;
+    bool adaptive = opt.barrier == RiccatiIpmOptions::Barrier::Adaptive;
     for (int iter = 0;; ++iter) {
       double primal, dual, c0, cmu, sd, sc, viol;
       residuals(mu, primal, dual, c0, cmu, sd, sc, viol);
@@ -884,8 +885,29 @@ struct RiccatiIpmSolver::Impl {
         copyVars(best, cur);
       }
       if (err <= opt.tol) return finish(SolverStatus::Solved, t0, best_err, err);
-      // monotone barrier update
-      while (mu > opt.mu_min && std::max({primal, dual / sd, cmu / sc}) <= opt.kappa_eps * mu) {
+      // barrier update: adaptive (LOQO centrality rule) until a line search fails, then monotone
+      if (adaptive) {
+        double sum = 0.0, mn = kInf;
+        int n = 0;
+        for (int k = 0; k <= N; ++k)
+          for (int i = 0; i < ni(k); ++i) {
+            const double c = cur[k].s[i] * cur[k].z[i];
+            sum += c;
+            mn = std::min(mn, c);
+            ++n;
+          }
+        if (n > 0) {
+          const double avg = sum / n, xi = std::max(mn / avg, 1e-12);
+          const double sigma = 0.1 * std::pow(std::min(0.05 * (1.0 - xi) / xi, 2.0), 3);
+          // safeguard: keep the barrier above a fraction of the infeasibility
+          const double floor_mu = std::max({opt.mu_min, opt.tol / 10.0, 1e-2 * primal});
+          const double mu_new = std::min(std::max(sigma * avg, floor_mu), 1e5);
+          if (mu_new != mu) nfilter = 0;
+          mu = mu_new;
+        }
+      }
+      while (!adaptive && mu > opt.mu_min &&
+             std::max({primal, dual / sd, cmu / sc}) <= opt.kappa_eps * mu) {
         const double mu_new = std::max(std::max(opt.mu_min, opt.tol / 10.0),
                                        std::min(opt.kappa_mu * mu, std::pow(mu, opt.theta_mu)));
         if (mu_new >= mu) break;
@@ -955,6 +977,13 @@ struct RiccatiIpmSolver::Impl {
         }
         a *= 0.5;
         if (a < a_min) break;
+      }
+      if (!accepted && adaptive) {
+        // fall back to the monotone strategy (Ipopt does the same) and retry from here
+        adaptive = false;
+        mu = std::max(mu, 0.1 * std::max(primal, c0));
+        nfilter = 0;
+        continue;
       }
       if (!accepted) {
         ++ls_fail;

@@ -209,6 +209,7 @@ TEST(RiccatiIpmDebug, Verbose) {
                                            : WheeledPlanarModel::makeProblem(30);
   RiccatiIpmSolver::Options o;
   o.print_level = std::getenv("PEDI_PL") ? 2 : 1;
+  if (std::getenv("PEDI_ADAPT")) o.barrier = RiccatiIpmOptions::Barrier::Adaptive;
   RiccatiIpmSolver solver(p, o);
   solver.solve();
 }
@@ -223,6 +224,29 @@ TEST(RiccatiIpmDebug, VerboseWarm) {
   p.x0.segment(14, 14).array() += std::atof(std::getenv("PEDI_OCP_VERBOSE"));
   static_cast<MassChainModel&>(p.model()).phase = 1;
   solver.shift();
-  solver.options().print_level = 1;
-  solver.solve();
+  solver.options().print_level = std::getenv("PEDI_PL") ? 1 : 0;
+  if (std::getenv("PEDI_ADAPT")) solver.options().barrier = RiccatiIpmOptions::Barrier::Adaptive;
+  if (std::getenv("PEDI_MUW")) solver.options().mu_init_warm = std::atof(std::getenv("PEDI_MUW"));
+  if (std::getenv("PEDI_PUSH"))
+    solver.options().slack_push_warm = std::atof(std::getenv("PEDI_PUSH"));
+  const SolverStatus st = solver.solve();
+  std::printf("warm: %s %d iterations\n", toString(st), solver.stats().iterations);
+}
+
+TEST(RiccatiIpm, AdaptiveBarrierReachesSameOptimum) {
+  for (int which = 0; which < 2; ++which) {
+    OcpProblem p = which ? MassChainModel::makeProblem(25) : WheeledPlanarModel::makeProblem(30);
+    RiccatiIpmSolver mono(p);
+    RiccatiIpmSolver::Options o;
+    o.barrier = RiccatiIpmOptions::Barrier::Adaptive;
+    RiccatiIpmSolver adapt(p, o);
+    ASSERT_EQ(mono.solve(), SolverStatus::Solved);
+    ASSERT_EQ(adapt.solve(), SolverStatus::Solved);
+    std::printf("monotone %d iterations, adaptive %d iterations\n", mono.stats().iterations,
+                adapt.stats().iterations);
+    double d = 0.0;
+    for (int k = 0; k <= p.N(); ++k)
+      d = std::max(d, (mono.solution().x[k] - adapt.solution().x[k]).lpNorm<Eigen::Infinity>());
+    EXPECT_LE(d, 1e-5);
+  }
 }

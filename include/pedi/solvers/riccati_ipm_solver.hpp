@@ -17,6 +17,10 @@
 namespace pedi::ocp {
 
 struct RiccatiIpmOptions : CommonSolverOptions {
+  /// Monotone: Ipopt's Fiacco-McCormick rule (default). Adaptive: LOQO centrality rule each
+  /// iteration, falling back to Monotone after the first line-search failure.
+  enum class Barrier { Monotone, Adaptive };
+  Barrier barrier = Barrier::Monotone;
   double mu_min = 1e-11;          ///< smallest barrier parameter
   double kappa_mu = 0.2;          ///< monotone barrier decrease factor
   double theta_mu = 1.5;          ///< superlinear barrier decrease exponent
