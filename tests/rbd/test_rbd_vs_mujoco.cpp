@@ -418,6 +418,19 @@ TEST(RbdVsMujoco, FlatSceneStandsOnWheels) {
   EXPECT_NEAR(mass, 22.273, 1e-9);
   EXPECT_NEAR(fz, mass * 9.81, 0.05 * mass * 9.81);
   EXPECT_GE(d->ncon, 2);
+  // IMU at rest: the accelerometer reads the specific force +g along +z of the upright base
+  // (FACTS sec. 5), the framequat is the base orientation (w, x, y, z).
+  mj_forward(m.get(), d.get());
+  const int acc = mj_name2id(m.get(), mjOBJ_SENSOR, "acc");
+  const int quat = mj_name2id(m.get(), mjOBJ_SENSOR, "quat");
+  ASSERT_GE(acc, 0);
+  ASSERT_GE(quat, 0);
+  const mjtNum* a = d->sensordata + m->sensor_adr[acc];
+  const mjtNum* qs = d->sensordata + m->sensor_adr[quat];
+  // (x, y are not zero: the base is held upright by resetting it, and the COM is 2 cm ahead of
+  // the wheel axles, so the robot is about to tip.)
+  EXPECT_NEAR(a[2], 9.81, 0.2);
+  EXPECT_NEAR(qs[0], 1.0, 1e-9);
 }
 
 }  // namespace
