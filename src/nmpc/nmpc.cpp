@@ -66,6 +66,7 @@ void NmpcConfig::validate() const {
   require(max_iterations >= 1, "max_iterations must be >= 1");
   require(tol > 0.0, "tol must be positive");
   require(time_limit_s > 0.0, "time_limit_s must be positive");
+  require(accept_primal_residual > 0.0, "accept_primal_residual must be positive");
   const NmpcLimits& L = limits;
   require(L.leg_force_max > 0.0 && L.wheel_torque_max > 0.0 && L.lambda_z_max > 0.0,
           "limits must be positive");
@@ -419,16 +420,20 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
         copySolution(NmpcStatus::Solved, "solved");
         break;
       case ocp::SolverStatus::MaxIterations:
-        if (finite)
-          copySolution(NmpcStatus::MaxIterations, "iteration limit: best iterate");
-        else
+        if (!finite)
           fallback(NmpcStatus::SolverFailed, "iteration limit with a non-finite iterate");
+        else if (!(st.primal_residual <= cfg_.accept_primal_residual))
+          fallback(NmpcStatus::MaxIterations, "iteration limit: best iterate infeasible");
+        else
+          copySolution(NmpcStatus::MaxIterations, "iteration limit: best iterate");
         break;
       case ocp::SolverStatus::TimeLimit:
-        if (finite)
-          copySolution(NmpcStatus::TimeLimit, "time limit: best iterate");
-        else
+        if (!finite)
           fallback(NmpcStatus::SolverFailed, "time limit with a non-finite iterate");
+        else if (!(st.primal_residual <= cfg_.accept_primal_residual))
+          fallback(NmpcStatus::TimeLimit, "time limit: best iterate infeasible");
+        else
+          copySolution(NmpcStatus::TimeLimit, "time limit: best iterate");
         break;
       case ocp::SolverStatus::LocalInfeasibility:
         fallback(NmpcStatus::Infeasible, "the solver found the problem locally infeasible");

@@ -25,8 +25,8 @@ namespace pedi {
 
 enum class NmpcStatus {
   Solved,            ///< converged
-  MaxIterations,     ///< iteration limit: u0 / trajectory are the solver's best iterate
-  TimeLimit,         ///< time limit: u0 / trajectory are the solver's best iterate
+  MaxIterations,     ///< iteration limit: the best iterate, or the fallback if it is infeasible
+  TimeLimit,         ///< time limit: the best iterate, or the fallback if it is infeasible
   RtiStep,           ///< feedback(): one real-time iteration taken
   Infeasible,        ///< the solver found the schedule/problem locally infeasible -> fallback
   SolverFailed,      ///< numerical failure -> fallback
@@ -64,9 +64,10 @@ struct NmpcSolution {
   std::vector<Eigen::VectorXd> x;  ///< predicted states x_0..x_N
   std::vector<Eigen::VectorXd> u;  ///< predicted inputs u_0..u_N-1
   NmpcStats stats;
+  /// A fresh (possibly not fully converged) plan: apply it. Otherwise u0 is the fallback.
   bool ok() const {
-    return status == NmpcStatus::Solved || status == NmpcStatus::RtiStep ||
-           status == NmpcStatus::MaxIterations || status == NmpcStatus::TimeLimit;
+    return !fallback && (status == NmpcStatus::Solved || status == NmpcStatus::RtiStep ||
+                         status == NmpcStatus::MaxIterations || status == NmpcStatus::TimeLimit);
   }
 };
 
@@ -129,6 +130,7 @@ class Nmpc {
   ocp::OcpProblem& problem() { return *problem_; }
   ocp::OcpSolver& solver() { return *solver_; }
   NmpcStageModel& stageModel() { return *model_; }
+  const NmpcStageModel& stageModelConst() const { return *model_; }
 
  private:
   bool checkReference(const NmpcReference& ref) const;

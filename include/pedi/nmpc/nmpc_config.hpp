@@ -66,7 +66,10 @@ struct NmpcConfig {
   NmpcWarmStart warm_start = NmpcWarmStart::Shift;
   int max_iterations = 50;
   double tol = 1e-6;
-  double time_limit_s = 1e9;       ///< wall clock; the best iterate is returned with a status
+  double time_limit_s = 1e9;  ///< wall clock; the best iterate is returned with a status
+  /// At an iteration / time limit the best iterate is used when its constraint violation is
+  /// below this; otherwise the fallback is applied (status kept, fallback = true).
+  double accept_primal_residual = 1e-4;
   ocp::RiccatiIpmOptions riccati;  ///< its max_iterations/tol/time limit are overwritten
   ocp::IpoptOcpOptions ipopt;      ///< same
 

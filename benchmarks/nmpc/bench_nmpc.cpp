@@ -1,0 +1,197 @@
+// NMPC timings on the issue's instances (issue 4, item 6): the Riccati IPM's cold and warm full
+// solves and its real-time iteration (prepare + feedback), Ipopt warm on the same instances in
+// the same run, and a horizon sweep. Run pinned:
+//   taskset -c 1 ./bench_nmpc --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+// After the Google Benchmark table a summary prints the medians and the Ipopt ratios.
+//
+// Warm protocol (a perfect-model closed loop with a push): from the instance's cold solution
+// (untimed), 8 MPC steps are timed, each with x0 = x_1 of the previous plan plus +0.01 m/s of
+// torso forward velocity, the reference and the schedule shifted by one stage and the solver
+// warm-started from its shifted primal-dual solution; then the episode restarts (untimed).
+#include <benchmark/benchmark.h>
+
+#include <cstdio>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/bench_context.hpp"
+#include "nmpc/nmpc_instances.hpp"
+
+namespace {
+
+using namespace pedi;
+using namespace pedi::nmpc_test;
+
+constexpr int kEpisode = 8;
+
+void shiftReference(NmpcReference& r) {
+  for (size_t k = 0; k + 1 < r.x.size(); ++k) r.x[k] = r.x[k + 1];
+  for (size_t k = 0; k + 1 < r.u.size(); ++k) r.u[k] = r.u[k + 1];
+}
+
+struct Loop {
+  std::unique_ptr<Nmpc> nmpc;
+  InstanceSetup init, cur;
+  int step = kEpisode;
+  double iters = 0.0;
+  int solves = 0;
+
+  Loop(Instance inst, ocp::SolverBackend be, int N) {
+    NmpcConfig c = baseConfig(inst, N);
+    c.backend = be;
+    nmpc = std::make_unique<Nmpc>(TrbParams::tron1(), c);
+    fill(inst, *nmpc, init);
+  }
+  // untimed: restart the episode when it is over, then advance the loop by one step
+  void next() {
+    if (step >= kEpisode) {
+      cur = init;
+      nmpc->reset();
+      nmpc->solve(cur.x0, cur.ref, cur.schedule);
+      step = 0;
+    }
+    cur.x0 = nmpc->solution().x[1];
+    cur.x0[trb::kVel + trb::kTorsoPos] += 0.01;
+    shiftReference(cur.ref);
+    cur.schedule.shift();
+    ++step;
+  }
+};
+
+void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N) {
+  Loop L(inst, be, N);
+  int fails = 0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    L.next();
+    st.ResumeTiming();
+    const NmpcSolution& s = L.nmpc->solve(L.cur.x0, L.cur.ref, L.cur.schedule);
+    L.iters += s.stats.iterations;
+    ++L.solves;
+    fails += s.status != NmpcStatus::Solved;
+  }
+  st.counters["iterations"] = L.iters / std::max(1, L.solves);
+  st.counters["not_solved"] = fails;
+}
+
+void coldSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be) {
+  Loop L(inst, be, 25);
+  int fails = 0;
+  for (auto _ : st) {
+    L.nmpc->reset();
+    const NmpcSolution& s = L.nmpc->solve(L.init.x0, L.init.ref, L.init.schedule);
+    L.iters += s.stats.iterations;
+    ++L.solves;
+    fails += s.status != NmpcStatus::Solved;
+  }
+  st.counters["iterations"] = L.iters / std::max(1, L.solves);
+  st.counters["not_solved"] = fails;
+}
+
+void rtiStep(benchmark::State& st, Instance inst) {
+  Loop L(inst, ocp::SolverBackend::RiccatiIpm, 25);
+  int fails = 0;
+  double feedback_s = 0.0;
+  for (auto _ : st) {
+    st.PauseTiming();
+    L.next();
+    st.ResumeTiming();
+    const NmpcStatus p = L.nmpc->prepare(L.cur.ref, L.cur.schedule);
+    const NmpcSolution& s = L.nmpc->feedback(L.cur.x0);
+    feedback_s += s.stats.solve_time_s;
+    ++L.solves;
+    fails += p != NmpcStatus::Solved || s.status != NmpcStatus::RtiStep;
+  }
+  st.counters["feedback_us"] = 1e6 * feedback_s / std::max(1, L.solves);
+  st.counters["not_rti"] = fails;
+}
+
+const Instance kInstances[] = {Instance::StanceForward, Instance::Spin, Instance::LateralStep,
+                               Instance::TrboPush};
+
+std::string key(const char* what, Instance i, const char* be) {
+  return std::string(what) + "/" + name(i) + "/" + be;
+}
+
+void registerAll() {
+  using B = ocp::SolverBackend;
+  for (Instance i : kInstances) {
+    benchmark::RegisterBenchmark(key("cold", i, "riccati").c_str(), [i](benchmark::State& s) {
+      coldSolve(s, i, B::RiccatiIpm);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(key("warm", i, "riccati").c_str(), [i](benchmark::State& s) {
+      warmSolve(s, i, B::RiccatiIpm, 25);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(key("rti", i, "riccati").c_str(), [i](benchmark::State& s) {
+      rtiStep(s, i);
+    })->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(key("warm", i, "ipopt").c_str(), [i](benchmark::State& s) {
+      warmSolve(s, i, B::Ipopt, 25);
+    })->Unit(benchmark::kMillisecond);
+  }
+  for (int N : {10, 25, 50, 75, 100})
+    benchmark::RegisterBenchmark(
+        ("sweep_warm/stance_forward/riccati/N=" + std::to_string(N)).c_str(),
+        [N](benchmark::State& s) { warmSolve(s, Instance::StanceForward, B::RiccatiIpm, N); })
+        ->Unit(benchmark::kMillisecond);
+}
+
+// Console output plus a summary of medians (or single runs) with the Ipopt ratios.
+class SummaryReporter : public benchmark::ConsoleReporter {
+ public:
+  void ReportRuns(const std::vector<Run>& runs) override {
+    ConsoleReporter::ReportRuns(runs);
+    for (const Run& r : runs) {
+      if (r.error_occurred) continue;
+      if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
+      const double ms =
+          r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e3;
+      const std::string n = r.run_name.function_name;
+      if (r.run_type == Run::RT_Aggregate || !median_.count(n)) median_[n] = ms;
+      auto it = r.counters.find("iterations");
+      if (it != r.counters.end()) iters_[n] = it->second.value;
+    }
+  }
+  void Finalize() override {
+    ConsoleReporter::Finalize();
+    std::printf("\nSummary (median real time, ms; ratios = Ipopt warm / this), CPU: %s\n",
+                pedi::bench::cpuModel().c_str());
+    std::printf("%-16s %10s %10s %10s %10s %9s %9s %9s\n", "instance", "cold", "warm", "rti",
+                "ipopt_wrm", "ip/warm", "ip/rti", "it w/ip");
+    for (Instance i : kInstances) {
+      const double c = get(key("cold", i, "riccati")), w = get(key("warm", i, "riccati")),
+                   r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt"));
+      std::printf("%-16s %10.3f %10.3f %10.3f %10.3f %9.1f %9.1f %4.1f/%-4.1f\n", name(i), c, w, r,
+                  ip, ip / w, ip / r, iters_[key("warm", i, "riccati")],
+                  iters_[key("warm", i, "ipopt")]);
+    }
+    std::printf("horizon sweep (warm, stance_forward):");
+    for (int N : {10, 25, 50, 75, 100}) {
+      const double t = get("sweep_warm/stance_forward/riccati/N=" + std::to_string(N));
+      std::printf("  N=%d %.3f ms (%.1f us/stage)", N, t, 1e3 * t / N);
+    }
+    std::printf("\n");
+  }
+
+ private:
+  double get(const std::string& k) const {
+    auto it = median_.find(k);
+    return it == median_.end() ? 0.0 : it->second;
+  }
+  std::map<std::string, double> median_, iters_;
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  pedi::bench::addContext();
+  benchmark::Initialize(&argc, argv);
+  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
+  registerAll();
+  SummaryReporter rep;
+  benchmark::RunSpecifiedBenchmarks(&rep);
+  benchmark::Shutdown();
+  return 0;
+}
