@@ -11,8 +11,9 @@
 // stacked [linear; angular] (rows 0-2: velocity of the frame origin in W, rows 3-5: angular
 // velocity in W). Gravity is -9.81 e_z unless changed.
 //
-// Only the factories throw. The per-tick functions (robot_algorithms.hpp) neither allocate nor
-// throw; they take integer ids that the factories' lookups (frameId, jointId) produce.
+// Only setup-time calls throw (the factories, name lookups frameId/jointId/link, the
+// WheelContact constructor). The per-tick functions (algorithms.hpp) neither allocate nor
+// throw; they take the integer ids that the lookups produce.
 
 #include <Eigen/Core>
 #include <array>
@@ -153,9 +154,10 @@ class RobotModel {
   std::vector<Joint> joints_;
   std::vector<Frame> frames_;
   std::vector<LinkInfo> links_;
-  std::vector<int>
-      dof_parent_;  ///< per velocity index: previous dof on the path to the root, -1 at the root
-  std::vector<int> dof_body_;  ///< per velocity index: the body it belongs to
+  /// Per velocity index: the previous dof on the path to the root (-1 at the root).
+  std::vector<int> dof_parent_;
+  /// Per velocity index: the body it belongs to.
+  std::vector<int> dof_body_;
 
  public:
   const std::vector<int>& dofParent() const { return dof_parent_; }
@@ -188,7 +190,8 @@ class RobotData {
   std::vector<WorldInertia> inertia_O;  ///< body spatial inertias (W, world origin)
   std::vector<WorldInertia> Ycrb;       ///< composite rigid-body inertias (W, world origin)
   Matrix6Xd S;                          ///< motion subspace of every dof (W, world origin)
-  Eigen::MatrixXd M;                    ///< joint-space mass matrix (symmetric, full)
+  Eigen::MatrixXd M;                    ///< mass matrix (full, symmetric; crba writes only the
+                                        ///< non-zero pattern, so treat it as read-only)
   Eigen::VectorXd nle;                  ///< bias forces C(q,v) v + g(q)
   std::vector<Vector6d> force;          ///< RNEA workspace
   std::vector<Eigen::Vector3d> com_W;   ///< body COM in W
