@@ -61,6 +61,17 @@ target_compile_definitions(pedipulation PRIVATE PEDI_SOURCE_DIR="${CMAKE_CURRENT
 
 if(PEDI_BUILD_SIM)
   find_package(mujoco 2.2 REQUIRED CONFIG)
+  # Debian's libmujoco-dev 2.2.2 exports /usr/include/libqhull_r/ as an include directory of
+  # mujoco::mujoco, which exists only with libqhull-dev; CMake refuses to generate targets that
+  # name a missing include directory, so keep only the directories that exist.
+  get_target_property(_pedi_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
+  set(_pedi_mj_inc_ok "")
+  foreach(_d IN LISTS _pedi_mj_inc)
+    if(EXISTS "${_d}")
+      list(APPEND _pedi_mj_inc_ok "${_d}")
+    endif()
+  endforeach()
+  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_pedi_mj_inc_ok}")
   file(GLOB_RECURSE PEDI_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/*.cpp)
   if(PEDI_SIM_SOURCES)
     add_library(pedipulation_sim SHARED ${PEDI_SIM_SOURCES})

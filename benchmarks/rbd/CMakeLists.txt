@@ -1,21 +1,7 @@
 # RBD update for Tron1; with MuJoCo available, the same quantities from MuJoCo 2.2.2 in the same
 # run (ratio).
 if(TARGET mujoco::mujoco)
-  # Same workaround as tests/rbd: Debian's mujoco::mujoco names a missing libqhull_r include dir.
-  if(NOT TARGET pedi_rbd_mujoco)
-    get_target_property(_pedi_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-    get_target_property(_pedi_mj_lib mujoco::mujoco LOCATION)
-    set(_pedi_mj_inc_ok "")
-    foreach(_d IN LISTS _pedi_mj_inc)
-      if(EXISTS "${_d}")
-        list(APPEND _pedi_mj_inc_ok "${_d}")
-      endif()
-    endforeach()
-    add_library(pedi_rbd_mujoco INTERFACE)
-    target_include_directories(pedi_rbd_mujoco INTERFACE ${_pedi_mj_inc_ok})
-    target_link_libraries(pedi_rbd_mujoco INTERFACE ${_pedi_mj_lib})
-  endif()
-  pedi_add_benchmark(bench_rbd SOURCES bench_rbd.cpp LIBS pedi_rbd_mujoco)
+  pedi_add_benchmark(bench_rbd SOURCES bench_rbd.cpp LIBS mujoco::mujoco)
   target_compile_definitions(bench_rbd PRIVATE PEDI_BENCH_HAS_MUJOCO=1)
 else()
   pedi_add_benchmark(bench_rbd SOURCES bench_rbd.cpp)
