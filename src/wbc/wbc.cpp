@@ -137,19 +137,20 @@ struct Wbc::Impl {
     rows += 3;
   }
 
-  // H += A' A and g += A' b over the stacked tasks. In the reduced QP qdd = K x + k0, so the
-  // rows become (A K) x + (A k0 + b), and w_qdd |qdd|^2 adds the rows sqrt(w_qdd) (K x + k0).
+  // H += A' A and g += A' b over the stacked tasks (coefficient-based products: at these sizes
+  // they beat Eigen's blocked GEMM, whose packing dominates). In the reduced QP qdd = K x + k0, so
+  // the rows become (A K) x + (A k0 + b), and w_qdd |qdd|^2 adds the rows sqrt(w_qdd) (K x + k0).
   void assembleTasks() {
     const int m = rows;
     if (reduced) {
       const double sw = std::sqrt(cfg.w_joint_acceleration);
-      AK.topRows(m).noalias() = A_stack.topRows(m) * K;
+      AK.topRows(m).noalias() = A_stack.topRows(m).lazyProduct(K);
       bK.head(m) = b_stack.head(m);
       bK.head(m).noalias() += A_stack.topRows(m) * k0;
       AK.middleRows(m, nv) = sw * K;
       bK.segment(m, nv) = sw * k0;
       const int mt = m + nv;
-      qp.H.noalias() += AK.topRows(mt).transpose() * AK.topRows(mt);
+      qp.H.noalias() += AK.topRows(mt).transpose().lazyProduct(AK.topRows(mt));
       qp.g.noalias() += AK.topRows(mt).transpose() * bK.head(mt);
     } else {
       qp.H.topLeftCorner(nv, nv).noalias() += A_stack.topRows(m).transpose() * A_stack.topRows(m);
