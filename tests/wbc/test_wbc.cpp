@@ -147,6 +147,37 @@ TEST_F(WbcTest, StandingStillHoldsTheWeight) {
   EXPECT_NEAR(c.force[0].z(), c.force[1].z(), 0.1 * weight);
 }
 
+TEST_F(WbcTest, InFlightTheCentreOfMassFallsFreely) {
+  // Both wheels in swing: no contact force, so whatever the tasks ask, the whole robot's COM
+  // must accelerate at exactly g (Newton's law on the full-order model, checked body by body).
+  const WbcConfig cfg = WbcConfig::tron1();
+  Wbc wbc(model(), cfg);
+  std::mt19937 rng(13);
+  rbd::RobotData data(model());
+  Eigen::MatrixXd J(3, model().nv());
+  for (int trial = 0; trial < 20; ++trial) {
+    SCOPED_TRACE(trial);
+    const WbcState s = test::randomState(model(), rng);
+    WbcReference ref = test::referenceNear(model(), cfg, s, rng, 0.1);
+    for (auto& w : ref.wheels) w.mode = ContactMode::Swing;
+    const WbcCommand& c = wbc.solve(s, ref);
+    ASSERT_EQ(c.status, WbcStatus::Ok);
+    EXPECT_EQ(c.force[0].norm() + c.force[1].norm(), 0.0);
+    rbd::update(model(), data, s.q, s.v);
+    Eigen::Vector3d momentum_rate = Eigen::Vector3d::Zero();
+    double mass = 0.0;
+    for (int b = 0; b < model().numBodies(); ++b) {
+      const auto& body = model().bodies()[b];
+      const Eigen::Vector3d com = data.oMb[b].act(body.inertial.com);
+      rbd::pointJacobian(model(), data, b, com, J);
+      const Eigen::Vector3d a = J * c.qdd + rbd::pointClassicalAcceleration(model(), data, b, com);
+      momentum_rate += body.inertial.mass * a;
+      mass += body.inertial.mass;
+    }
+    EXPECT_LE((momentum_rate / mass - Eigen::Vector3d(0, 0, -9.81)).norm(), 1e-9);
+  }
+}
+
 TEST_F(WbcTest, LimitsHoldWhenTheyBind) {
   // Ask for far more than the robot can do: torque limits and friction must bind and hold.
   WbcConfig cfg = WbcConfig::tron1();

@@ -12,9 +12,9 @@
 //
 // (by default the dynamics are substituted, qdd = M^-1 (S^T tau + J_c^T lambda - h), and the QP
 // is solved in (tau, lambda); WbcConfig::eliminate_dynamics = false keeps qdd and the equality
-// rows; the minimiser is the same), with tasks: torso point linear acceleration and torso angular acceleration (PD on the
-// reference plus its feed-forward), wheel-centre position/velocity (PD + feed-forward), and
-// contact-point velocity damping for stance wheels. See docs/wbc.md.
+// rows; the minimiser is the same), with tasks: torso point linear acceleration and torso angular
+// acceleration (PD on the reference plus its feed-forward), wheel-centre position/velocity (PD +
+// feed-forward), and contact-point velocity damping for stance wheels. See docs/wbc.md.
 //
 // The solve() call allocates nothing and never throws. On invalid input or a failed QP it
 // returns a status and the fallback command: joint damping torques tau = -d qdot, clamped to
@@ -97,7 +97,8 @@ struct WbcCommand {
 class Wbc {
  public:
   /// Throws std::invalid_argument at setup when the config is invalid or the model lacks the
-  /// configured frames (base or wheels) or has other than one dof per actuated joint.
+  /// configured frames (base or wheels) or has other than one dof per actuated joint. The
+  /// controller keeps a reference to `model`, which must outlive it.
   Wbc(const rbd::RobotModel& model, const WbcConfig& config = WbcConfig::tron1());
   ~Wbc();
   Wbc(const Wbc&) = delete;

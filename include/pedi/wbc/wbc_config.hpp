@@ -14,9 +14,11 @@ struct WbcConfig {
   /// Wheel frames (origin = wheel centre, moved by the wheel axle joint); [0] left, [1] right.
   std::array<std::string, 2> wheel_frames{"wheel_L_Link", "wheel_R_Link"};
   double wheel_radius_m = 0.127;
-  /// The torso point whose position the controller tracks, in the base frame. Tron1 default:
-  /// the TRB torso COM (base + IMU + abad + hip links lumped, TrbParams::torso_com_in_base), so
-  /// that the NMPC's TRB torso position can be passed unchanged.
+  /// The torso point whose position the controller tracks, in the base frame. A
+  /// default-constructed config has the base origin; WbcConfig::tron1() (and the YAML loaders)
+  /// set the TRB torso COM (base + IMU + abad + hip links lumped,
+  /// TrbParams::tron1().torso_com_in_base), so that the NMPC's TRB torso position can be passed
+  /// unchanged.
   Eigen::Vector3d torso_point_in_base{0.0, 0.0, 0.0};
 
   // ---- task gains (PD on the reference + its feed-forward acceleration) ----------------------
