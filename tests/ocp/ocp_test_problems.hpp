@@ -358,6 +358,31 @@ class MassChainModel : public StageModel {
     }
   }
 
+  void constraintSparsity(int k, Eigen::Ref<BoolMatrix> Cx, Eigen::Ref<BoolMatrix> Cu,
+                          Eigen::Ref<BoolMatrix> Gx, Eigen::Ref<BoolMatrix> Gu) const override {
+    Cx.setConstant(false);
+    Cu.setConstant(false);
+    Gx.setConstant(false);
+    Gu.setConstant(false);
+    if (k == N) {
+      Cx(0, 20) = Cx(1, 21) = true;
+    } else {
+      const int f = contactFirst(k);
+      for (int r = 0; r < 2 * (kM - f); ++r) {
+        const int i = 2 * f + r, j = i / 2;
+        for (int c = 0; c < 14; ++c)
+          if (std::abs(c / 2 - j) <= 1) Cx(r, c) = true;
+        Cx(r, 14 + i) = true;
+        Cu(r, i) = true;
+      }
+    }
+    for (int j = 1; j < kM; ++j)
+      for (int c = 2 * j - 2; c < 2 * j + 2; ++c) Gx(j - 1, c) = true;
+    if (k < N)
+      for (int i = 0; i < kM; ++i)
+        for (int r = 6 + 2 * i; r < 8 + 2 * i; ++r) Gu(r, 2 * i) = Gu(r, 2 * i + 1) = true;
+  }
+
   /// Static equilibrium-ish initial chain hanging diagonally; the reference lifts the chain
   /// into a horizontal line, and the friction pyramids / spring limits become active.
   static Eigen::VectorXd initialState() {

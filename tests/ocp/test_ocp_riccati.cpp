@@ -250,3 +250,45 @@ TEST(RiccatiIpm, AdaptiveBarrierReachesSameOptimum) {
     EXPECT_LE(d, 1e-5);
   }
 }
+
+// The structural patterns given to the Ipopt back end cover every nonzero of the Jacobians.
+TEST(OcpModels, SparsityPatternsCoverJacobians) {
+  const int N = 25;
+  MassChainModel chain(N);
+  WheeledPlanarModel wheeled(N);
+  for (StageModel* m : {static_cast<StageModel*>(&chain), static_cast<StageModel*>(&wheeled)}) {
+    const int nx = m->nx(), nu = m->nu();
+    for (int trial = 0; trial < 5; ++trial) {
+      for (int k : {0, 3, 7, 8, 9, N - 1, N}) {
+        chain.phase = trial;
+        const int nuk = k < N ? nu : 0;
+        Eigen::VectorXd x = Eigen::VectorXd::Random(nx), u = Eigen::VectorXd::Random(nuk);
+        if (m == &chain) x += MassChainModel::initialState();
+        const int nc = m->numEqualities(k), ng = m->numInequalities(k);
+        BoolMatrix pa(nx, nx), pb(nx, nu), cx(nc, nx), cu(nc, nuk), gx(ng, nx), gu(ng, nuk);
+        m->dynamicsSparsity(k, pa, pb);
+        m->constraintSparsity(k, cx, cu, gx, gu);
+        Eigen::MatrixXd A(nx, nx), B(nx, nu), Cx(nc, nx), Cu(nc, nuk), Gx(ng, nx), Gu(ng, nuk);
+        Eigen::VectorXd f(nx), c(nc), g(ng);
+        auto covered = [](const Eigen::MatrixXd& J, const BoolMatrix& P) {
+          for (int j = 0; j < J.cols(); ++j)
+            for (int i = 0; i < J.rows(); ++i)
+              if (J(i, j) != 0.0 && !P(i, j)) return false;
+          return true;
+        };
+        if (k < N) {
+          m->dynamics(k, x, u, f, A, B, true);
+          EXPECT_TRUE(covered(A, pa) && covered(B, pb)) << "dynamics stage " << k;
+        }
+        if (nc) {
+          m->equalities(k, x, u, c, Cx, Cu, true);
+          EXPECT_TRUE(covered(Cx, cx) && covered(Cu, cu)) << "equalities stage " << k;
+        }
+        if (ng) {
+          m->inequalities(k, x, u, g, Gx, Gu, true);
+          EXPECT_TRUE(covered(Gx, gx) && covered(Gu, gu)) << "inequalities stage " << k;
+        }
+      }
+    }
+  }
+}
