@@ -146,41 +146,49 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     for (const Run& r : runs) {
       if (r.error_occurred) continue;
       if (r.run_type == Run::RT_Aggregate && r.aggregate_name != "median") continue;
-      const double ms =
-          r.GetAdjustedRealTime() / benchmark::GetTimeUnitMultiplier(r.time_unit) * 1e3;
+      const double unit = 1e3 / benchmark::GetTimeUnitMultiplier(r.time_unit);
       const std::string n = r.run_name.function_name;
-      if (r.run_type == Run::RT_Aggregate || !median_.count(n)) median_[n] = ms;
+      if (r.run_type == Run::RT_Aggregate || !real_.count(n)) {
+        real_[n] = r.GetAdjustedRealTime() * unit;
+        cpu_[n] = r.GetAdjustedCPUTime() * unit;
+      }
       auto it = r.counters.find("iterations");
       if (it != r.counters.end()) iters_[n] = it->second.value;
     }
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\nSummary (median real time, ms; ratios = Ipopt warm / this), CPU: %s\n",
+    std::printf("\nSummary: median real time [ms], ratios = Ipopt warm / this. CPU: %s\n",
                 pedi::bench::cpuModel().c_str());
-    std::printf("%-16s %10s %10s %10s %10s %9s %9s %9s\n", "instance", "cold", "warm", "rti",
-                "ipopt_wrm", "ip/warm", "ip/rti", "it w/ip");
-    for (Instance i : kInstances) {
-      const double c = get(key("cold", i, "riccati")), w = get(key("warm", i, "riccati")),
-                   r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt"));
-      std::printf("%-16s %10.3f %10.3f %10.3f %10.3f %9.1f %9.1f %4.1f/%-4.1f\n", name(i), c, w, r,
-                  ip, ip / w, ip / r, iters_[key("warm", i, "riccati")],
-                  iters_[key("warm", i, "ipopt")]);
-    }
-    std::printf("horizon sweep (warm, stance_forward):");
-    for (int N : {10, 25, 50, 75, 100}) {
-      const double t = get("sweep_warm/stance_forward/riccati/N=" + std::to_string(N));
-      std::printf("  N=%d %.3f ms (%.1f us/stage)", N, t, 1e3 * t / N);
-    }
-    std::printf("\n");
+    table(real_);
+    std::printf("\nSame with the median CPU time (less sensitive to other processes)\n");
+    table(cpu_);
   }
 
  private:
-  double get(const std::string& k) const {
-    auto it = median_.find(k);
-    return it == median_.end() ? 0.0 : it->second;
+  void table(const std::map<std::string, double>& m) {
+    auto get = [&](const std::string& k) {
+      auto it = m.find(k);
+      return it == m.end() ? 0.0 : it->second;
+    };
+    std::printf("%-16s %10s %10s %10s %10s %9s %9s %11s\n", "instance", "cold", "warm", "rti",
+                "ipopt_warm", "ip/warm", "ip/rti", "it warm/ip");
+    for (Instance i : kInstances) {
+      const double c = get(key("cold", i, "riccati")), w = get(key("warm", i, "riccati")),
+                   r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt"));
+      std::printf("%-16s %10.3f %10.3f %10.3f %10.3f %9.1f %9.1f %5.1f/%-5.1f\n", name(i), c, w, r,
+                  ip, ip / w, ip / r, iters_[key("warm", i, "riccati")],
+                  iters_[key("warm", i, "ipopt")]);
+    }
+    std::printf("horizon sweep (warm, stance_forward):\n");
+    for (int N : {10, 25, 50, 75, 100}) {
+      const std::string k = "sweep_warm/stance_forward/riccati/N=" + std::to_string(N);
+      std::printf("  N=%3d %9.3f ms  %7.1f us/stage  %5.1f iterations  %7.1f us/stage/iteration\n",
+                  N, get(k), 1e3 * get(k) / N, iters_[k],
+                  1e3 * get(k) / N / std::max(1.0, iters_[k]));
+    }
   }
-  std::map<std::string, double> median_, iters_;
+  std::map<std::string, double> real_, cpu_, iters_;
 };
 
 }  // namespace

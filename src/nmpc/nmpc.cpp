@@ -2,6 +2,7 @@
 
 #include <Eigen/QR>
 #include <Eigen/SVD>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -174,6 +175,7 @@ Nmpc::Nmpc(const TrbParams& params, const NmpcConfig& config) : params_(params),
   sol_.u.assign(N, term_.u_nominal);
   plan_x_ = sol_.x;
   plan_u_ = sol_.u;
+  guess_.resize(P);
 }
 
 Nmpc::~Nmpc() = default;
@@ -354,7 +356,34 @@ void Nmpc::applyWarmStart() {
     solver_->reset();
     return;
   }
-  if (cfg_.warm_start == NmpcWarmStart::Shift) solver_->shift();
+  if (cfg_.warm_start == NmpcWarmStart::Shift) {
+    // Shift the primal-dual solution one stage ourselves: the solvers' shift() gives the last
+    // stage the terminal stage's (unrelated) inequality multipliers, which costs iterations.
+    // Stage N-1 keeps its own values (the schedule repeats its last mode); rows keep their order
+    // across the shift (NmpcStageModel lists the k >= 1-only rows last).
+    const ocp::OcpSolution& s = solver_->solution();
+    const int N = cfg_.horizon;
+    auto copyHead = [](Eigen::VectorXd& dst, const Eigen::VectorXd& src) {
+      const Eigen::Index n = std::min(dst.size(), src.size());
+      dst.head(n) = src.head(n);
+      dst.tail(dst.size() - n).setZero();
+    };
+    for (int k = 0; k <= N; ++k) {
+      const int j = k < N - 1 ? k + 1 : k;  // source stage
+      guess_.x[k] = s.x[std::min(k + 1, N)];
+      guess_.lam[k] = s.lam[std::min(k + 1, N)];
+      copyHead(guess_.mu[k], s.mu[j]);
+      copyHead(guess_.z[k], s.z[j]);
+      guess_.z_x_lb[k] = s.z_x_lb[std::min(k + 1, N)];
+      guess_.z_x_ub[k] = s.z_x_ub[std::min(k + 1, N)];
+      if (k < N) {
+        guess_.u[k] = s.u[j];
+        guess_.z_u_lb[k] = s.z_u_lb[j];
+        guess_.z_u_ub[k] = s.z_u_ub[j];
+      }
+    }
+    solver_->setInitialGuess(guess_);
+  }
   sol_.stats.warm_started = true;
 }
 
@@ -466,7 +495,7 @@ NmpcStatus Nmpc::prepare(const NmpcReference& ref, const ContactSchedule& schedu
     riccati_->reset();
     problem_->x0 = ref.x[0];
   } else if (cfg_.warm_start == NmpcWarmStart::Shift) {
-    riccati_->shift();
+    riccati_->shift();  // shifts the slacks too, which prepare() does not recompute
   }
   const ocp::SolverStatus s = riccati_->prepare();
   if (s != ocp::SolverStatus::Solved) return NmpcStatus::SolverFailed;

@@ -154,6 +154,7 @@ class Nmpc {
   std::vector<Eigen::VectorXd> plan_x_, plan_u_;
   bool have_plan_ = false;
   int plan_age_ = 0;
+  ocp::OcpSolution guess_;      ///< the shifted warm start
   bool have_solution_ = false;  ///< the solver holds a usable warm start
   bool prepared_ = false;
 };
