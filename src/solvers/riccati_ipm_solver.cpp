@@ -50,6 +50,7 @@ struct RiccatiIpmSolver::Impl {
     VectorXd wref;   // [u_ref; x_ref]
     VectorXd lin;    // [r; q]
     VectorXd dwr;    // scratch nv
+    VectorXd ctmp;   // scratch nv
     // Newton system
     MatrixXd H;              // condensed Hessian (nv x nv)
     VectorXd h;              // condensed gradient
@@ -142,6 +143,7 @@ struct RiccatiIpmSolver::Impl {
       w.wref = VectorXd::Zero(w.nv);
       w.lin = VectorXd::Zero(w.nv);
       w.dwr = VectorXd::Zero(w.nv);
+      w.ctmp = VectorXd::Zero(w.nv);
       w.H = MatrixXd::Zero(w.nv, w.nv);
       w.h = VectorXd::Zero(w.nv);
       w.b = VectorXd::Zero(nx);
@@ -261,7 +263,8 @@ struct RiccatiIpmSolver::Impl {
         e.cost = 0.5 * w.dwr.dot(e.gradf);
         e.gradf += w.lin;
       } else {
-        e.cost = 0.5 * w.dwr.dot(w.Hcost * w.dwr);
+        w.ctmp.noalias() = w.Hcost * w.dwr;  // (a product inside dot() would allocate)
+        e.cost = 0.5 * w.dwr.dot(w.ctmp);
       }
       e.cost += w.lin.head(w.nu).dot(v.u) + w.lin.tail(nx).dot(v.x);
       if (jac &&

@@ -48,3 +48,19 @@ TEST(OcpNoAlloc, SolvePrepareFeedbackShift) {
   s.setInitialGuess(guess);
   EXPECT_EQ(c.count(), 0u) << "setInitialGuess";
 }
+
+// A cold start of the wheeled problem backtracks in the line search and needs inertia-free
+// steps with changing filters: still no allocation.
+TEST(OcpNoAlloc, BacktrackingLineSearch) {
+  if (!pedi::test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
+  OcpProblem p = WheeledPlanarModel::makeProblem(30);
+  RiccatiIpmSolver::Options o;
+  RiccatiIpmSolver s(p, o);
+  RiccatiIpmSolver::Options oa;
+  oa.barrier = RiccatiIpmOptions::Barrier::Adaptive;
+  RiccatiIpmSolver sa(p, oa);
+  pedi::test::AllocationCounter c;
+  EXPECT_EQ(s.solve(), SolverStatus::Solved);
+  EXPECT_EQ(sa.solve(), SolverStatus::Solved);
+  EXPECT_EQ(c.count(), 0u);
+}
