@@ -10,6 +10,8 @@
 // warm-started from its shifted primal-dual solution; then the episode restarts (untimed).
 #include <benchmark/benchmark.h>
 
+#include <unistd.h>
+
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -141,6 +143,7 @@ void registerAll() {
 // Console output plus a summary of medians (or single runs) with the Ipopt ratios.
 class SummaryReporter : public benchmark::ConsoleReporter {
  public:
+  SummaryReporter() : ConsoleReporter(isatty(1) ? OO_ColorTabular : OO_Tabular) {}
   void ReportRuns(const std::vector<Run>& runs) override {
     ConsoleReporter::ReportRuns(runs);
     for (const Run& r : runs) {
