@@ -230,14 +230,6 @@ TEST(NmpcAllocation, SolvePrepareFeedbackDoNotAllocate) {
   if (!test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
   checkNoAllocation(Instance::StanceForward);
   checkNoAllocation(Instance::LateralStep);
-  checkNoAllocation(Instance::TrboPush, /*check_solve=*/false);  // see below
-}
-
-// Known solver issue (reported): RiccatiIpmSolver's evaluate() without Jacobians computes the
-// cost as dwr.dot(Hcost * dwr), whose product is a heap temporary, so every backtracking
-// line-search trial allocates once per stage. The warm TRBO step backtracks. The NMPC layer
-// itself does not allocate (the other instances above pass through the same code).
-TEST(NmpcAllocation, DISABLED_TrboPushSolveDoesNotAllocate) {
-  if (!test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
+  // the warm TRBO step backtracks in the line search (function-only evaluations)
   checkNoAllocation(Instance::TrboPush);
 }
