@@ -203,36 +203,6 @@ TEST(RiccatiIpm, ColdStartConvergesChain) {
               1e3 * st.solve_time_s);
 }
 
-TEST(RiccatiIpmDebug, Verbose) {
-  if (!std::getenv("PEDI_OCP_VERBOSE")) GTEST_SKIP();
-  OcpProblem p = std::getenv("PEDI_CHAIN") ? MassChainModel::makeProblem(25)
-                                           : WheeledPlanarModel::makeProblem(30);
-  RiccatiIpmSolver::Options o;
-  o.print_level = std::getenv("PEDI_PL") ? 2 : 1;
-  if (std::getenv("PEDI_ADAPT")) o.barrier = RiccatiIpmOptions::Barrier::Adaptive;
-  RiccatiIpmSolver solver(p, o);
-  solver.solve();
-}
-
-TEST(RiccatiIpmDebug, VerboseWarm) {
-  if (!std::getenv("PEDI_OCP_VERBOSE")) GTEST_SKIP();
-  OcpProblem p = MassChainModel::makeProblem(25);
-  RiccatiIpmSolver::Options o;
-  RiccatiIpmSolver solver(p, o);
-  solver.solve();
-  p.x0 = solver.solution().x[1];
-  p.x0.segment(14, 14).array() += std::atof(std::getenv("PEDI_OCP_VERBOSE"));
-  static_cast<MassChainModel&>(p.model()).phase = 1;
-  solver.shift();
-  solver.options().print_level = std::getenv("PEDI_PL") ? 1 : 0;
-  if (std::getenv("PEDI_ADAPT")) solver.options().barrier = RiccatiIpmOptions::Barrier::Adaptive;
-  if (std::getenv("PEDI_MUW")) solver.options().mu_init_warm = std::atof(std::getenv("PEDI_MUW"));
-  if (std::getenv("PEDI_PUSH"))
-    solver.options().slack_push_warm = std::atof(std::getenv("PEDI_PUSH"));
-  const SolverStatus st = solver.solve();
-  std::printf("warm: %s %d iterations\n", toString(st), solver.stats().iterations);
-}
-
 TEST(RiccatiIpm, AdaptiveBarrierReachesSameOptimum) {
   for (int which = 0; which < 2; ++which) {
     OcpProblem p = which ? MassChainModel::makeProblem(25) : WheeledPlanarModel::makeProblem(30);
