@@ -2,6 +2,8 @@
 // same QP in the same run. The WBC benchmarks time each call and report p50/p99 counters (us).
 #include <benchmark/benchmark.h>
 
+#include "common/bench_context.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,15 +27,6 @@ using pedi::Wbc;
 using pedi::WbcConfig;
 using pedi::WbcReference;
 using pedi::WbcState;
-
-std::string cpuModel() {
-  std::ifstream f("/proc/cpuinfo");
-  std::string line;
-  while (std::getline(f, line)) {
-    if (line.rfind("model name", 0) == 0) return line.substr(line.find(':') + 2);
-  }
-  return "unknown";
-}
 
 const pedi::rbd::RobotModel& tron1() {
   static const pedi::rbd::RobotModel m =
@@ -136,7 +129,7 @@ void runWbc(benchmark::State& state, bool warm, bool eliminate) {
   setPercentiles(state, samples);
   state.counters["qp_iters"] = static_cast<double>(iters) / static_cast<double>(state.iterations());
   state.counters["failures"] = static_cast<double>(fails);
-  state.SetLabel(cpuModel());
+  state.SetLabel(pedi::bench::cpuModel());
 }
 void BM_WbcSolveWarm(benchmark::State& state) { runWbc(state, true, true); }
 void BM_WbcSolveCold(benchmark::State& state) { runWbc(state, false, true); }
@@ -244,16 +237,4 @@ BENCHMARK(BM_IpoptRandom)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
-int main(int argc, char** argv) {
-  benchmark::Initialize(&argc, argv);
-  benchmark::AddCustomContext("cpu_model", cpuModel());
-#if PEDI_NATIVE_BUILD
-  benchmark::AddCustomContext("march_native", "on");
-#else
-  benchmark::AddCustomContext("march_native", "off");
-#endif
-  if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
-  benchmark::RunSpecifiedBenchmarks();
-  benchmark::Shutdown();
-  return 0;
-}
+PEDI_BENCHMARK_MAIN();
