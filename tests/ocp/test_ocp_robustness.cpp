@@ -249,3 +249,38 @@ TEST(OcpStageDims, ActiveEqualityCountsChangeBetweenSolves) {
     EXPECT_LE(maxViolation(p, s.solution()), 1e-6);
   }
 }
+
+namespace {
+// Linear double integrator without any constraint: the problem is a QP, so the first Newton
+// step is the solution.
+class DoubleIntegrator : public StageModel {
+ public:
+  DoubleIntegrator() : StageModel(2, 1) {}
+  bool dynamics(int, const ConstVecRef& x, const ConstVecRef& u, VecRef xn, MatRef A, MatRef B,
+                bool jac) override {
+    const double dt = 0.1;
+    xn[0] = x[0] + dt * x[1] + 0.5 * dt * dt * u[0];
+    xn[1] = x[1] + dt * u[0];
+    if (jac) {
+      A << 1.0, dt, 0.0, 1.0;
+      B << 0.5 * dt * dt, dt;
+    }
+    return true;
+  }
+};
+}  // namespace
+
+TEST(OcpEdgeCases, UnconstrainedLqSolvesInOneStepAnyHorizon) {
+  for (int N : {1, 2, 30}) {
+    OcpProblem p(N, std::make_shared<DoubleIntegrator>());
+    p.setStageWeights(Eigen::Matrix2d::Identity(), Eigen::Matrix<double, 1, 1>::Constant(0.1));
+    p.setTerminalWeight(10.0 * Eigen::Matrix2d::Identity());
+    p.x0 << 1.0, -0.5;
+    RiccatiIpmSolver s(p);
+    ASSERT_EQ(s.solve(), SolverStatus::Solved) << N;
+    EXPECT_LE(s.stats().iterations, 1) << N;
+    IpoptOcpSolver ip(p);
+    ASSERT_EQ(ip.solve(), SolverStatus::Solved) << N;
+    EXPECT_LE(relativeDifference(s.solution(), ip.solution()), 1e-7) << N;
+  }
+}
