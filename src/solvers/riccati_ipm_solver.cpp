@@ -17,6 +17,14 @@ using Clock = std::chrono::steady_clock;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
 
+// BA' P BA as a symmetric rank update through P = L L' (fewer flops) pays off with SSE2 only;
+// with AVX, Eigen's general GEMM kernel is faster than its triangular ones at these sizes.
+#if defined(__AVX2__) || defined(__AVX512F__)
+constexpr bool kCholeskyProduct = false;
+#else
+constexpr bool kCholeskyProduct = true;
+#endif
+
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -455,17 +463,21 @@ struct RiccatiIpmSolver::Impl {
       auto Hbar = w.Ha.topLeftCorner(nv, nv);
       Hbar.triangularView<Eigen::Lower>() = w.H;
       Hbar.diagonal().array() += delta;
-      w.Lp = wn.P;
-      Eigen::Ref<MatrixXd> Lr(w.Lp);
-      Eigen::LLT<Eigen::Ref<MatrixXd>> lltp(Lr);
+      bool chol = false;
+      if (kCholeskyProduct) {
+        w.Lp = wn.P;
+        Eigen::Ref<MatrixXd> Lr(w.Lp);
+        Eigen::LLT<Eigen::Ref<MatrixXd>> lltp(Lr);
+        chol = lltp.info() == Eigen::Success;
+      }
       w.hg = w.h;
       w.hg.noalias() += e.BA.transpose() * wn.p;
-      if (lltp.info() == Eigen::Success) {
+      if (chol) {
         w.PBA.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * e.BA;
         Hbar.selfadjointView<Eigen::Lower>().rankUpdate(w.PBA.transpose());
         w.tx.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * w.b;
         w.hg.noalias() += w.PBA.transpose() * w.tx;
-      } else {  // P only semidefinite
+      } else {  // plain products (AVX builds, or P only semidefinite)
         w.PBA.noalias() = wn.P * e.BA;
         Hbar.noalias() += e.BA.transpose() * w.PBA;
         w.tx.noalias() = wn.P * w.b;
