@@ -208,6 +208,20 @@ bool NmpcStageModel::dynamics(int k, const ocp::ConstVecRef& x, const ocp::Const
   return true;
 }
 
+void NmpcStageModel::evalContactKinematics(const double* x, const double* p, bool jac) {
+  if (jac) {
+    if (trbo_)
+      g::trbo1d_contact_kinematics_jac(x, p, kin_.data(), kin_x_.data());
+    else
+      g::trb_contact_kinematics_jac(x, p, kin_.data(), kin_x_.data());
+  } else {
+    if (trbo_)
+      g::trbo1d_contact_kinematics(x, p, kin_.data());
+    else
+      g::trb_contact_kinematics(x, p, kin_.data());
+  }
+}
+
 bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
                                 ocp::VecRef c, ocp::MatRef Cx, ocp::MatRef Cu, bool jac) {
   const int n = nEq_[k];
@@ -232,19 +246,7 @@ bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::Con
         g::trb_contact_acc(x.data(), u.data(), p, acc_.data());
     }
   }
-  if (need_kin) {
-    if (jac) {
-      if (trbo_)
-        g::trbo1d_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
-      else
-        g::trb_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
-    } else {
-      if (trbo_)
-        g::trbo1d_contact_kinematics(x.data(), p, kin_.data());
-      else
-        g::trb_contact_kinematics(x.data(), p, kin_.data());
-    }
-  }
+  if (need_kin) evalContactKinematics(x.data(), p, jac);
   const double dt = cfg_.dt, mo = params_.object_mass_kg, muo = cfg_.limits.mu_object_ground,
                grav = params_.gravity_mps2;
   const int sdot = velOff_ + kObjIdx;
@@ -336,19 +338,7 @@ bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::C
         g::trb_contact_force_local(x.data(), u.data(), p, fl_.data());
     }
   }
-  if (need_kin) {
-    if (jac) {
-      if (trbo_)
-        g::trbo1d_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
-      else
-        g::trb_contact_kinematics_jac(x.data(), p, kin_.data(), kin_x_.data());
-    } else {
-      if (trbo_)
-        g::trbo1d_contact_kinematics(x.data(), p, kin_.data());
-      else
-        g::trb_contact_kinematics(x.data(), p, kin_.data());
-    }
-  }
+  if (need_kin) evalContactKinematics(x.data(), p, jac);
   const double dt = cfg_.dt, mo = params_.object_mass_kg, muo = cfg_.limits.mu_object_ground,
                grav = params_.gravity_mps2;
   const int sdot = velOff_ + kObjIdx;

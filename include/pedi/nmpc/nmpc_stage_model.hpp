@@ -71,6 +71,8 @@ class NmpcStageModel final : public ocp::StageModel {
   using Pattern = Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>;
 
   void buildRows(int k);
+  /// Wheel contact kinematics (and their x-Jacobian when `jac`) into kin_ / kin_x_.
+  void evalContactKinematics(const double* x, const double* p, bool jac);
   double mu(WheelMode m) const;
   void rowSparsity(const RowSpec& r, Eigen::Ref<ocp::BoolMatrix> Px, Eigen::Ref<ocp::BoolMatrix> Pu,
                    int row, bool has_u) const;
