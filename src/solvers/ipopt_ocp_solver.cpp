@@ -50,6 +50,8 @@ class OcpTnlp : public Ipopt::TNLP {
   bool have_duals = false;
 
   int nuk(int k) const { return k < N_ ? nu_ : 0; }
+  int nc(int k) const { return nc_[k]; }  ///< active equalities of the last setup()
+  int ng(int k) const { return ng_[k]; }  ///< active inequalities of the last setup()
   int voff(int k) const { return k * (nx_ + nu_); }
 
   // Per-solve structure (active constraint sizes, sparsity, Hessian pattern).
@@ -460,19 +462,39 @@ struct IpoptOcpSolver::Impl {
     return status;
   }
 
+  // x_k <- x_{k+1}, u_k <- u_{k+1}, lam_k <- lam_{k+1} (the last stage's repeated). The other
+  // duals move from k+1 to k where stage k+1 has the same rows (equality / inequality counts of
+  // the last solve; the same finite bound), else they are reset to the cold-start value 0 (as
+  // get_starting_point without duals); all of stage N-1's are (the terminal stage's differ).
   void shift() {
     const int N = prob.N();
+    auto bound = [](double b) { return std::isfinite(b); };
     for (int k = 0; k < N; ++k) {
+      const bool last = k + 1 == N;
       sol.x[k] = sol.x[k + 1];
       sol.lam[k] = sol.lam[k + 1];
-      sol.z_x_lb[k] = sol.z_x_lb[k + 1];
-      sol.z_x_ub[k] = sol.z_x_ub[k + 1];
-      if (sol.mu[k].size() == sol.mu[k + 1].size()) sol.mu[k] = sol.mu[k + 1];
-      if (sol.z[k].size() == sol.z[k + 1].size()) sol.z[k] = sol.z[k + 1];
-      if (k + 1 < N) {
-        sol.u[k] = sol.u[k + 1];
-        sol.z_u_lb[k] = sol.z_u_lb[k + 1];
-        sol.z_u_ub[k] = sol.z_u_ub[k + 1];
+      const int nc = nlp->nc(k), ng = nlp->ng(k);
+      const bool eq = !last && nc == nlp->nc(k + 1), in = !last && ng == nlp->ng(k + 1);
+      if (eq) sol.mu[k].head(nc) = sol.mu[k + 1].head(nc);
+      sol.mu[k].tail(sol.mu[k].size() - (eq ? nc : 0)).setZero();
+      if (in) sol.z[k].head(ng) = sol.z[k + 1].head(ng);
+      sol.z[k].tail(sol.z[k].size() - (in ? ng : 0)).setZero();
+      for (int i = 0; i < prob.nx(); ++i) {
+        const bool lb = !last && k > 0 && bound(prob.x_lb[k][i]) && bound(prob.x_lb[k + 1][i]);
+        const bool ub = !last && k > 0 && bound(prob.x_ub[k][i]) && bound(prob.x_ub[k + 1][i]);
+        sol.z_x_lb[k][i] = lb ? sol.z_x_lb[k + 1][i] : 0.0;
+        sol.z_x_ub[k][i] = ub ? sol.z_x_ub[k + 1][i] : 0.0;
+      }
+      for (int i = 0; i < prob.nu(); ++i) {
+        if (last) {
+          sol.z_u_lb[k][i] = sol.z_u_ub[k][i] = 0.0;
+          continue;
+        }
+        sol.u[k][i] = sol.u[k + 1][i];
+        const bool lb = bound(prob.u_lb[k][i]) && bound(prob.u_lb[k + 1][i]);
+        const bool ub = bound(prob.u_ub[k][i]) && bound(prob.u_ub[k + 1][i]);
+        sol.z_u_lb[k][i] = lb ? sol.z_u_lb[k + 1][i] : 0.0;
+        sol.z_u_ub[k][i] = ub ? sol.z_u_ub[k + 1][i] : 0.0;
       }
     }
   }

@@ -86,6 +86,9 @@ struct RiccatiIpmSolver::Impl {
     VectorXd gp;
     // step
     VectorXd dx, du, lamN, muN, ds, dz, up, eta, etat, gv, nuv;
+    // per inequality row: its slack and multiplier are re-initialised as in a cold start at the
+    // next initialisation (set by shift() where the row has no counterpart in stage k+1)
+    std::vector<char> cold;
   };
 
   OcpProblem& prob;
@@ -147,6 +150,7 @@ struct RiccatiIpmSolver::Impl {
       w.bidx.assign(2 * w.nv, 0);
       w.bsgn.assign(2 * w.nv, 0.0);
       w.bval.assign(2 * w.nv, 0.0);
+      w.cold.assign(w.ni_max, 0);
       w.Hcost = MatrixXd::Zero(w.nv, w.nv);
       w.wref = VectorXd::Zero(w.nv);
       w.lin = VectorXd::Zero(w.nv);
@@ -769,20 +773,24 @@ struct RiccatiIpmSolver::Impl {
     for (int k = 0; k < N; ++k) cur[k].u = cur[k].u.cwiseMax(prob.u_lb[k]).cwiseMin(prob.u_ub[k]);
   }
 
-  // Slacks from the inequality values; z from mu/s (cold) or kept (warm).
-  void initSlacks(bool warm, double mu_) {
+  // Slack of inequality row i of stage k from its value; z from mu/s (cold, or a row shift()
+  // marked cold) or kept (warm).
+  void initSlack(int k, int i, bool warm, double mu_) {
+    Work& w = wk[k];
+    Vars& v = cur[k];
+    warm = warm && !w.cold[i];
+    w.cold[i] = 0;
     const double push = warm ? opt.slack_push_warm : opt.slack_push;
-    for (int k = 0; k <= N; ++k) {
-      Vars& v = cur[k];
-      for (int i = 0; i < ni(k); ++i) {
-        const double gi = ineqValue(v, ev[k], k, i);
-        v.s[i] = std::max(-gi, push * std::max(1.0, std::abs(gi)));
-        if (!warm || !have_duals || !(v.z[i] > 0.0))
-          v.z[i] = std::min(1e3, mu_ / v.s[i]);
-        else
-          v.z[i] = std::max(v.z[i], 1e-2 * mu_ / v.s[i]);
-      }
-    }
+    const double gi = ineqValue(v, ev[k], k, i);
+    v.s[i] = std::max(-gi, push * std::max(1.0, std::abs(gi)));
+    if (!warm || !have_duals || !(v.z[i] > 0.0))
+      v.z[i] = std::min(1e3, mu_ / v.s[i]);
+    else
+      v.z[i] = std::max(v.z[i], 1e-2 * mu_ / v.s[i]);
+  }
+  void initSlacks(bool warm, double mu_) {
+    for (int k = 0; k <= N; ++k)
+      for (int i = 0; i < ni(k); ++i) initSlack(k, i, warm, mu_);
   }
 
   void writeSolution() {
@@ -1055,6 +1063,10 @@ struct RiccatiIpmSolver::Impl {
       for (int k = 0; k <= N; ++k)
         for (int i = 0; i < ni(k); ++i) {
           Vars& v = cur[k];
+          if (wk[k].cold[i]) {
+            initSlack(k, i, false, mu);
+            continue;
+          }
           if (!(v.s[i] > 0.0)) v.s[i] = opt.slack_push_warm;
           if (!(v.z[i] > 0.0)) v.z[i] = mu / v.s[i];
         }
@@ -1104,18 +1116,39 @@ struct RiccatiIpmSolver::Impl {
     return status;
   }
 
+  // x_k <- x_{k+1}, u_k <- u_{k+1}, lam_k <- lam_{k+1} (the last stage's repeated). Equality
+  // multipliers, slacks and inequality multipliers move from k+1 to k only where stage k+1 has
+  // the same row (same equality / general inequality count; the same bound), using the sizes of
+  // the last solve; the other rows, and all of stage N-1 (the terminal stage's constraints are
+  // unrelated), are re-initialised as in a cold start by the next solve()/prepare().
   void shift() {
     for (int k = 0; k < N; ++k) {
       Vars& a = cur[k];
       const Vars& b = cur[k + 1];
+      Work& wa = wk[k];
+      const Work& wb = wk[k + 1];
       a.x = b.x;
       a.lam = b.lam;
-      const Eigen::Index nm = std::min(a.mu.size(), b.mu.size());
-      a.mu.head(nm) = b.mu.head(nm);
-      const Eigen::Index ns = std::min(a.s.size(), b.s.size());
-      a.s.head(ns) = b.s.head(ns);
-      a.z.head(ns) = b.z.head(ns);
-      if (k + 1 < N) a.u = b.u;
+      a.mu.setZero();  // as coldStart()
+      std::fill(wa.cold.begin(), wa.cold.end(), 1);
+      if (k + 1 == N) continue;
+      a.u = b.u;
+      if (wa.nc == wb.nc) a.mu.head(wa.nc) = b.mu.head(wb.nc);
+      if (wa.ng == wb.ng) {
+        a.s.head(wa.ng) = b.s.head(wb.ng);
+        a.z.head(wa.ng) = b.z.head(wb.ng);
+        std::copy(wb.cold.begin(), wb.cold.begin() + wb.ng, wa.cold.begin());
+      }
+      // bound rows are sorted by (index, lower before upper) at every stage: merge
+      auto key = [](const Work& w, int j) { return 2 * w.bidx[j] + (w.bsgn[j] > 0 ? 1 : 0); };
+      for (int ja = 0, jb = 0; ja < wa.nb; ++ja) {
+        while (jb < wb.nb && key(wb, jb) < key(wa, ja)) ++jb;
+        if (jb == wb.nb) break;
+        if (key(wb, jb) != key(wa, ja)) continue;
+        a.s[wa.ng + ja] = b.s[wb.ng + jb];
+        a.z[wa.ng + ja] = b.z[wb.ng + jb];
+        wa.cold[wa.ng + ja] = wb.cold[wb.ng + jb];
+      }
     }
     prepared = false;
   }
@@ -1156,6 +1189,7 @@ struct RiccatiIpmSolver::Impl {
             cur[k].z[w.ng + j] = zj;
           }
         }
+        for (int k = 0; k <= N; ++k) std::fill(wk[k].cold.begin(), wk[k].cold.end(), 0);
         have_duals = true;
       }
     }

@@ -54,6 +54,46 @@ TEST(OcpWarmStart, SetInitialGuessFromIpoptSolution) {
   EXPECT_LE(relativeDifference(s.solution(), ip.solution()), 1e-5);
 }
 
+// shift() on a problem whose last and terminal stages have different inequality sets (4 vs 2
+// rows, bounds on u only before N): stage N-1 must not get the terminal stage's multipliers.
+// The shifted point starts with complementarity of the order of the barrier parameter, and the
+// warm solve reaches the cold optimum. Ipopt: stage N-1's duals are reset, the rest moved.
+TEST(OcpWarmStart, ShiftReinitialisesDualsWhereStagesDiffer) {
+  const int N = 30;
+  OcpProblem p = WheeledPlanarModel::makeProblem(N, 1.0, true);
+  RiccatiIpmSolver s(p);
+  ASSERT_EQ(s.solve(), SolverStatus::Solved);
+  IpoptOcpSolver ip(p);
+  ASSERT_EQ(ip.solve(), SolverStatus::Solved);
+  const OcpSolution before = ip.solution();
+  p.x0 = s.solution().x[1];
+  RiccatiIpmSolver cold(p);
+  ASSERT_EQ(cold.solve(), SolverStatus::Solved);
+  s.shift();
+  s.options().max_iterations = 0;  // evaluate the shifted initial point only
+  s.solve();
+  const double c_init = s.stats().complementarity;
+  s.options().max_iterations = 100;
+  ASSERT_EQ(s.solve(), SolverStatus::Solved);
+  std::printf("shifted start: complementarity %.3e (mu_init_warm %.1e), warm %d vs cold %d its\n",
+              c_init, s.options().mu_init_warm, s.stats().iterations, cold.stats().iterations);
+  EXPECT_LE(c_init, 10.0 * s.options().mu_init_warm);
+  EXPECT_LE(relativeDifference(s.solution(), cold.solution()), 1e-6);
+
+  ip.shift();
+  const OcpSolution& g = ip.solution();
+  EXPECT_EQ(g.z[N - 1].lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ(g.z_u_lb[N - 1].lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ(g.z_u_ub[N - 1].lpNorm<Eigen::Infinity>(), 0.0);
+  EXPECT_EQ(g.z_x_lb[N - 1].lpNorm<Eigen::Infinity>(), 0.0);
+  for (int k = 0; k + 1 < N; ++k) {
+    EXPECT_EQ((g.z[k] - before.z[k + 1]).lpNorm<Eigen::Infinity>(), 0.0) << k;
+    EXPECT_EQ((g.z_u_lb[k] - before.z_u_lb[k + 1]).lpNorm<Eigen::Infinity>(), 0.0) << k;
+  }
+  ASSERT_EQ(ip.solve(), SolverStatus::Solved);
+  EXPECT_LE(relativeDifference(ip.solution(), cold.solution()), 1e-5);
+}
+
 // Closed loop on the wheeled model: RTI (shift, prepare, feedback) versus a fully converged
 // MPC at every step. The RTI trajectory tracks the fully solved one.
 TEST(OcpRti, RealTimeIterationTracksFullSolve) {
