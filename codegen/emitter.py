@@ -133,18 +133,25 @@ def emit_function(spec, P_syms):
              f"/// {spec.name} with the Jacobians' non-zeros only, in the order of the sparsity "
              "arrays above.",
              f"void {spec.name}_jac_nz({sig_in}, double* {spec.out_name}, {nz_args});"]
-    body = _reads(stmts_j, outs + jac_exprs, in_syms) + _body(stmts_j)
-    body += [f"  {spec.out_name}[{i}] = {ccode(o)};" for i, o in enumerate(outs)]
-    nz_body = list(body)
+    nz_body = _reads(stmts_j, outs + jac_exprs, in_syms) + _body(stmts_j)
+    nz_body += [f"  {spec.out_name}[{i}] = {ccode(o)};" for i, o in enumerate(outs)]
     for n, m, ents in blocks:
         nz_body += [f"  {spec.out_name}_{n}_nz[{k}] = {ccode(v)};" for k, (_, _, v) in
                     enumerate(ents)]
-        body += [f"  std::memset({spec.out_name}_{n}, 0, sizeof(double) * {nout * m});"]
-        body += [f"  {spec.out_name}_{n}[{j * nout + o}] = {ccode(v)};" for o, j, v in ents]
-    defs += [f"void {spec.name}_jac({sig_in}, double* {spec.out_name}, {jac_args}) {{"] + body + [
-        "}", ""]
+    # The dense variant is the non-zero one scattered over the sparsity pattern.
+    in_args = ", ".join(n for n, _ in spec.inputs) + ", p"
+    body = [f"  double nz_{n}[{max(len(ents), 1)}];" for n, _, ents in blocks]
+    body += [f"  {spec.name}_jac_nz({in_args}, {spec.out_name}, "
+             + ", ".join(f"nz_{n}" for n, _, _ in blocks) + ");"]
+    for n, m, ents in blocks:
+        dst = f"{spec.out_name}_{n}"
+        body += [f"  std::memset({dst}, 0, sizeof(double) * {nout * m});",
+                 f"  for (int k = 0; k < {spec.name}_{n}_nnz; ++k)",
+                 f"    {dst}[{spec.name}_{n}_cols[k] * {nout} + {spec.name}_{n}_rows[k]] = nz_{n}[k];"]
     defs += [f"void {spec.name}_jac_nz({sig_in}, double* {spec.out_name}, {nz_args}) {{"] + \
         nz_body + ["}", ""]
+    defs += [f"void {spec.name}_jac({sig_in}, double* {spec.out_name}, {jac_args}) {{"] + body + [
+        "}", ""]
     info["ops_jac"] = ops_jac
     info["jac"] = [(n, m, len(ents)) for n, m, ents in blocks]
     info["pattern"] = {n: [(o, j) for o, j, _ in ents] for n, m, ents in blocks}

@@ -53,103 +53,6 @@ void frontal_qdd(const double* x, const double* u, const double* p, double* qdd)
   qdd[7] = t11;
 }
 
-void frontal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
-  const double x_0 = x[0];
-  const double x_1 = x[1];
-  const double x_3 = x[3];
-  const double x_4 = x[4];
-  const double x_5 = x[5];
-  const double x_6 = x[6];
-  const double u_0 = u[0];
-  const double u_1 = u[1];
-  const double u_2 = u[2];
-  const double u_3 = u[3];
-  const double u_4 = u[4];
-  const double u_5 = u[5];
-  const double u_6 = u[6];
-  const double u_7 = u[7];
-  const double u_8 = u[8];
-  const double p_0 = p[0];
-  const double p_1 = p[1];
-  const double p_4 = p[4];
-  const double p_5 = p[5];
-  const double p_28 = p[28];
-  const double p_32 = p[32];
-  const double p_33 = p[33];
-  const double t0 = -x_0 + x_3;
-  const double t1 = -x_1 + x_4;
-  const double t2 = -x_0 + x_5;
-  const double t3 = -x_1 + x_6;
-  const double t4 = (u_0 + u_2)/p_0;
-  const double t5 = -p_4 + (u_1 + u_3)/p_0;
-  const double t6 = (t0*u_1 - t1*u_0 + t2*u_3 - t3*u_2)/p_5;
-  const double t7 = (-u_0 + u_4)/p_1;
-  const double t8 = -p_4 + (-u_1 + u_5)/p_1;
-  const double t9 = (-u_2 + u_6)/p_1;
-  const double t10 = -p_4 + (-u_3 + u_7)/p_1;
-  const double t11 = (-p_32*u_4 - p_33*u_6 + u_8)/p_28;
-  const double t12 = -p_32/p_28;
-  const double t13 = -p_33/p_28;
-  const double t14 = (1.0/(p_28));
-  const double t15 = -1/p_1;
-  const double t16 = (1.0/(p_1));
-  const double t17 = -1/p_1;
-  const double t18 = (1.0/(p_1));
-  const double t19 = -1/p_1;
-  const double t20 = (1.0/(p_1));
-  const double t21 = -1/p_1;
-  const double t22 = (1.0/(p_1));
-  const double t23 = u_1/p_5;
-  const double t24 = -u_0/p_5;
-  const double t25 = u_3/p_5;
-  const double t26 = -u_2/p_5;
-  const double t27 = -t1/p_5;
-  const double t28 = t0/p_5;
-  const double t29 = -t3/p_5;
-  const double t30 = t2/p_5;
-  const double t31 = (1.0/(p_0));
-  const double t32 = (1.0/(p_0));
-  const double t33 = (1.0/(p_0));
-  const double t34 = (1.0/(p_0));
-  const double t35 = -t24 - t26;
-  const double t36 = -t23 - t25;
-  qdd[0] = t4;
-  qdd[1] = t5;
-  qdd[2] = t6;
-  qdd[3] = t7;
-  qdd[4] = t8;
-  qdd[5] = t9;
-  qdd[6] = t10;
-  qdd[7] = t11;
-  std::memset(qdd_x, 0, sizeof(double) * 128);
-  qdd_x[2] = t36;
-  qdd_x[10] = t35;
-  qdd_x[26] = t23;
-  qdd_x[34] = t24;
-  qdd_x[42] = t25;
-  qdd_x[50] = t26;
-  std::memset(qdd_u, 0, sizeof(double) * 72);
-  qdd_u[0] = t33;
-  qdd_u[2] = t27;
-  qdd_u[3] = t21;
-  qdd_u[9] = t31;
-  qdd_u[10] = t28;
-  qdd_u[12] = t19;
-  qdd_u[16] = t34;
-  qdd_u[18] = t29;
-  qdd_u[21] = t17;
-  qdd_u[25] = t32;
-  qdd_u[26] = t30;
-  qdd_u[30] = t15;
-  qdd_u[35] = t22;
-  qdd_u[39] = t12;
-  qdd_u[44] = t20;
-  qdd_u[53] = t18;
-  qdd_u[55] = t13;
-  qdd_u[62] = t16;
-  qdd_u[71] = t14;
-}
-
 void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
@@ -243,6 +146,18 @@ void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, doubl
   qdd_u_nz[16] = t13;
   qdd_u_nz[17] = t16;
   qdd_u_nz[18] = t14;
+}
+
+void frontal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+  double nz_x[6];
+  double nz_u[19];
+  frontal_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
+  std::memset(qdd_x, 0, sizeof(double) * 128);
+  for (int k = 0; k < frontal_qdd_x_nnz; ++k)
+    qdd_x[frontal_qdd_x_cols[k] * 8 + frontal_qdd_x_rows[k]] = nz_x[k];
+  std::memset(qdd_u, 0, sizeof(double) * 72);
+  for (int k = 0; k < frontal_qdd_u_nnz; ++k)
+    qdd_u[frontal_qdd_u_cols[k] * 8 + frontal_qdd_u_rows[k]] = nz_u[k];
 }
 
 void frontal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {

@@ -44,76 +44,6 @@ void sagittal_qdd(const double* x, const double* u, const double* p, double* qdd
   qdd[6] = t8;
 }
 
-void sagittal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
-  const double x_0 = x[0];
-  const double x_1 = x[1];
-  const double x_3 = x[3];
-  const double x_4 = x[4];
-  const double u_0 = u[0];
-  const double u_1 = u[1];
-  const double u_2 = u[2];
-  const double u_3 = u[3];
-  const double u_4 = u[4];
-  const double u_5 = u[5];
-  const double p_0 = p[0];
-  const double p_1 = p[1];
-  const double p_2 = p[2];
-  const double p_3 = p[3];
-  const double p_4 = p[4];
-  const double p_6 = p[6];
-  const double p_28 = p[28];
-  const double t0 = -x_0 + x_3;
-  const double t1 = -x_1 + x_4;
-  const double t2 = u_0/p_0;
-  const double t3 = -p_4 + u_1/p_0;
-  const double t4 = (-t0*u_1 + t1*u_0 - u_2)/p_6;
-  const double t5 = (1.0/2.0)*(-u_0 + u_3)/p_1;
-  const double t6 = -p_4 + (1.0/2.0)*(-u_1 + u_4)/p_1;
-  const double t7 = (1.0/2.0)*(-p_3*u_3 + u_2)/p_2;
-  const double t8 = (-u_3 + u_5)/p_28;
-  const double t9 = -1/p_28;
-  const double t10 = (1.0/(p_28));
-  const double t11 = (1.0/2.0)/p_2;
-  const double t12 = -1.0/2.0*p_3/p_2;
-  const double t13 = -(1.0/2.0)/p_1;
-  const double t14 = (1.0/2.0)/p_1;
-  const double t15 = -(1.0/2.0)/p_1;
-  const double t16 = (1.0/2.0)/p_1;
-  const double t17 = -u_1/p_6;
-  const double t18 = u_0/p_6;
-  const double t19 = t1/p_6;
-  const double t20 = -t0/p_6;
-  const double t21 = -1/p_6;
-  const double t22 = (1.0/(p_0));
-  const double t23 = (1.0/(p_0));
-  qdd[0] = t2;
-  qdd[1] = t3;
-  qdd[2] = t4;
-  qdd[3] = t5;
-  qdd[4] = t6;
-  qdd[5] = t7;
-  qdd[6] = t8;
-  std::memset(qdd_x, 0, sizeof(double) * 98);
-  qdd_x[2] = -t17;
-  qdd_x[9] = -t18;
-  qdd_x[23] = t17;
-  qdd_x[30] = t18;
-  std::memset(qdd_u, 0, sizeof(double) * 42);
-  qdd_u[0] = t23;
-  qdd_u[2] = t19;
-  qdd_u[3] = t15;
-  qdd_u[8] = t22;
-  qdd_u[9] = t20;
-  qdd_u[11] = t13;
-  qdd_u[16] = t21;
-  qdd_u[19] = t11;
-  qdd_u[24] = t16;
-  qdd_u[26] = t12;
-  qdd_u[27] = t9;
-  qdd_u[32] = t14;
-  qdd_u[41] = t10;
-}
-
 void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
@@ -180,6 +110,18 @@ void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, doub
   qdd_u_nz[10] = t9;
   qdd_u_nz[11] = t14;
   qdd_u_nz[12] = t10;
+}
+
+void sagittal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+  double nz_x[4];
+  double nz_u[13];
+  sagittal_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
+  std::memset(qdd_x, 0, sizeof(double) * 98);
+  for (int k = 0; k < sagittal_qdd_x_nnz; ++k)
+    qdd_x[sagittal_qdd_x_cols[k] * 7 + sagittal_qdd_x_rows[k]] = nz_x[k];
+  std::memset(qdd_u, 0, sizeof(double) * 42);
+  for (int k = 0; k < sagittal_qdd_u_nnz; ++k)
+    qdd_u[sagittal_qdd_u_cols[k] * 7 + sagittal_qdd_u_rows[k]] = nz_u[k];
 }
 
 void sagittal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
