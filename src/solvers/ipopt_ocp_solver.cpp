@@ -6,6 +6,7 @@
 #include <IpIpoptCalculatedQuantities.hpp>
 #include <IpIpoptData.hpp>
 #include <IpTNLP.hpp>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -109,9 +110,13 @@ class OcpTnlp : public Ipopt::TNLP {
           if (gu(i, j)) addJ(r0 + i, voff(k) + nx_ + j, Src{k, 6, i, j});
       }
     }
-    // Hessian pattern (lower triangle of each stage block [x; u] of the cost Hessian)
+    // Hessian pattern: lower triangle of each stage block [x; u] of the cost Hessian, plus the
+    // constraint curvature's pattern with the exact Hessian
+    exact_ = exact_hessian && m.hasConstraintHessian();
     hes_.clear();
     hes_val_.clear();
+    hes_ij_.clear();
+    Hk_.resize(N_ + 1);
     for (int k = 0; k <= N_; ++k) {
       const StageCost& c = p_.cost[k];
       const int nv = nx_ + nuk(k);
@@ -120,16 +125,29 @@ class OcpTnlp : public Ipopt::TNLP {
       H.topRightCorner(nx_, nuk(k)) = c.M;
       H.bottomLeftCorner(nuk(k), nx_) = c.M.transpose();
       H.bottomRightCorner(nuk(k), nuk(k)) = c.R;
+      BoolMatrix pat = BoolMatrix::Constant(nv, nv, false);
+      if (exact_) {
+        BoolMatrix pxx(nx_, nx_), pxu(nx_, nuk(k)), puu(nuk(k), nuk(k));
+        pxx.setConstant(true), pxu.setConstant(true), puu.setConstant(true);
+        if (sparse_) m.constraintHessianSparsity(k, pxx, pxu, puu);
+        pat.topLeftCorner(nx_, nx_) = pxx;
+        pat.bottomLeftCorner(nuk(k), nx_) = pxu.transpose();
+        pat.bottomRightCorner(nuk(k), nuk(k)) = puu;
+        Hk_[k].setZero(nv, nv);
+      }
       for (int j = 0; j < nv; ++j)
         for (int i = j; i < nv; ++i) {
           const double v = 0.5 * (H(i, j) + H(j, i));
-          if (v != 0.0) {
+          if (v != 0.0 || pat(i, j) || pat(j, i)) {
             hes_.push_back({voff(k) + i, voff(k) + j});
             hes_val_.push_back(v);
+            hes_ij_.push_back(Src{k, 0, i, j});
           }
         }
     }
   }
+
+  bool exact_hessian = true;  ///< set before setup()
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -304,14 +322,44 @@ class OcpTnlp : public Ipopt::TNLP {
     return true;
   }
 
-  bool eval_h(Index, const Number*, bool, Number obj_factor, Index, const Number*, bool, Index,
-              Index* iRow, Index* jCol, Number* values) override {
+  bool eval_h(Index, const Number* x, bool, Number obj_factor, Index, const Number* lambda, bool,
+              Index, Index* iRow, Index* jCol, Number* values) override {
     if (!values) {
       for (size_t i = 0; i < hes_.size(); ++i) iRow[i] = hes_[i].row, jCol[i] = hes_[i].col;
       return true;
     }
-    for (size_t i = 0; i < hes_.size(); ++i) values[i] = obj_factor * hes_val_[i];
-    return true;
+    if (!exact_) {
+      for (size_t i = 0; i < hes_.size(); ++i) values[i] = obj_factor * hes_val_[i];
+      return true;
+    }
+    // constraint curvature per stage: Ipopt's lambda rows are [x_0 - x0; per stage k:
+    // F_k - x_{k+1}, c_k, g_k], so the dynamics multiplier of stage k is lam_{k+1}
+    StageModel& m = p_.model();
+    const VectorXd empty(0);
+    for (int k = 0; k <= N_; ++k) {
+      const VectorXd xv = Eigen::Map<const VectorXd>(x + voff(k), nx_);
+      const VectorXd uv =
+          k < N_ ? VectorXd(Eigen::Map<const VectorXd>(x + voff(k) + nx_, nu_)) : empty;
+      int r0 = con_off_[k];
+      const VectorXd lam = k < N_ ? VectorXd(Eigen::Map<const VectorXd>(lambda + r0, nx_)) : empty;
+      r0 += k < N_ ? nx_ : 0;
+      const VectorXd mu = Eigen::Map<const VectorXd>(lambda + r0, nc_[k]);
+      const VectorXd z = Eigen::Map<const VectorXd>(lambda + r0 + nc_[k], ng_[k]);
+      MatrixXd& H = Hk_[k];
+      H.setZero();
+      const int nu = nuk(k);
+      if (!m.constraintHessian(k, xv, uv, lam, mu, z, H.topLeftCorner(nx_, nx_),
+                               H.topRightCorner(nx_, nu), H.bottomRightCorner(nu, nu)))
+        return false;
+    }
+    for (size_t i = 0; i < hes_.size(); ++i) {
+      const Src& s = hes_ij_[i];
+      const MatrixXd& H = Hk_[s.k];
+      // (i >= j): the u-x block is the transpose of the Hxu block written above
+      const double c = s.j >= nx_ ? H(s.i, s.j) : (s.i >= nx_ ? H(s.j, s.i) : H(s.i, s.j));
+      values[i] = obj_factor * hes_val_[i] + c;
+    }
+    return std::all_of(values, values + hes_.size(), [](double v) { return std::isfinite(v); });
   }
 
   void finalize_solution(Ipopt::SolverReturn status, Index, const Number* x, const Number* z_L,
@@ -382,6 +430,9 @@ class OcpTnlp : public Ipopt::TNLP {
   std::vector<Triplet> jac_, hes_;
   std::vector<Src> jac_src_;
   std::vector<double> hes_val_;
+  std::vector<Src> hes_ij_;   ///< stage and [x; u] entry of each Hessian non-zero
+  std::vector<MatrixXd> Hk_;  ///< per-stage constraint curvature scratch ([x; u])
+  bool exact_ = false;
 };
 
 }  // namespace
@@ -415,7 +466,8 @@ struct IpoptOcpSolver::Impl {
       o.SetNumericValue("tol", opt.tol);
       o.SetNumericValue("bound_relax_factor", opt.bound_relax_factor);
       o.SetStringValue("linear_solver", opt.linear_solver);
-      o.SetStringValue("hessian_constant", "yes");
+      o.SetStringValue("hessian_constant",
+                       opt.exact_hessian && prob.model().hasConstraintHessian() ? "no" : "yes");
       o.SetStringValue("mu_strategy", "monotone");
       if (have_guess) {
         o.SetStringValue("warm_start_init_point", "yes");
@@ -429,6 +481,7 @@ struct IpoptOcpSolver::Impl {
       if (app->Initialize() != Ipopt::Solve_Succeeded) return status = SolverStatus::InvalidInput;
       nlp->warm = have_guess;
       nlp->have_duals = have_guess && have_duals;
+      nlp->exact_hessian = opt.exact_hessian;
       nlp->setup();
       const Ipopt::ApplicationReturnStatus r = app->OptimizeTNLP(nlp);
       switch (r) {

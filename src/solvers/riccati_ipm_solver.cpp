@@ -25,6 +25,13 @@ constexpr bool kCholeskyProduct = false;
 constexpr bool kCholeskyProduct = true;
 #endif
 
+// y[0, n) += a x[0, n). A raw loop on purpose: at the lengths in this recursion (5-45) the
+// per-expression overhead of an Eigen block operation costs more than the arithmetic (and a
+// packed GEMM with an inner dimension of 6-14 is worse still); the compiler vectorises this.
+inline void axpy(int n, double a, const double* __restrict x, double* __restrict y) {
+  for (int i = 0; i < n; ++i) y[i] += a * x[i];
+}
+
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -69,17 +76,18 @@ struct RiccatiIpmSolver::Impl {
     MatrixXd PBA;            // nx x nv
     MatrixXd Lp;             // Cholesky factor of P_{k+1}
     VectorXd hg;             // gradient of the stage problem
-    MatrixXd Ha;             // augmented [H h; h' 0] (nv+1)^2 in original order
-    MatrixXd Hp;             // permuted Ha
+    MatrixXd Ha;             // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
     MatrixXd E;              // constraint rows m_max x (nv+1)
     MatrixXd L;              // row operations m_max x m_max
     std::vector<int> perm;   // permuted u position -> original u index
     int rho = 0, m = 0, mk = 0, m_next = 0;
     double inconsistency = 0.0;
-    MatrixXd W;   // nu x (nv+1): u1 = W [u2; x; 1]
-    MatrixXd Y;   // nu x (nv+1)
-    MatrixXd Hr;  // reduced (nv+1)^2
-    MatrixXd K;   // nu x (nx+1): u2 = K [x; 1]
+    std::vector<int> pidx;  // permuted position -> original index in [u; x; 1]
+    MatrixXd Wt;            // (nv+1) x nu: u1 = Wt' [u2; x; 1] (first rho columns)
+    MatrixXd Zt;            // (nv+1) x nu scratch
+    MatrixXd Hp1t;          // (nv+1) x nu: permuted rows [0, rho) of Ha, transposed
+    MatrixXd Hr;            // reduced (nv+1)^2, lower triangle
+    MatrixXd Kt;            // (nx+1) x nu: u2 = Kt' [x; 1] (first nz columns)
     MatrixXd P;
     VectorXd p;
     MatrixXd Gp;  // nx x nx (mk rows)
@@ -89,6 +97,10 @@ struct RiccatiIpmSolver::Impl {
     // per inequality row: its slack and multiplier are re-initialised as in a cold start at the
     // next initialisation (set by shift() where the row has no counterpart in stage k+1)
     std::vector<char> cold;
+    // structural non-zeros of [B A] (column-compressed) when sparse products pay off
+    bool sparse_ba = false;
+    std::vector<int> ba_colptr, ba_row;
+    MatrixXd PBAt;  // (P BA)' (nv x nx), sparse path
   };
 
   OcpProblem& prob;
@@ -168,14 +180,15 @@ struct RiccatiIpmSolver::Impl {
       w.Lp = MatrixXd::Zero(nx, nx);
       w.hg = VectorXd::Zero(w.nv);
       w.Ha = MatrixXd::Zero(w.nv + 1, w.nv + 1);
-      w.Hp = MatrixXd::Zero(w.nv + 1, w.nv + 1);
       w.E = MatrixXd::Zero(std::max(w.m_max, 1), w.nv + 1);
       w.L = MatrixXd::Zero(std::max(w.m_max, 1), std::max(w.m_max, 1));
       w.perm.assign(std::max(w.nu, 1), 0);
-      w.W = MatrixXd::Zero(std::max(w.nu, 1), w.nv + 1);
-      w.Y = MatrixXd::Zero(std::max(w.nu, 1), w.nv + 1);
+      w.pidx.assign(w.nv + 1, 0);
+      w.Wt = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
+      w.Zt = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
+      w.Hp1t = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
       w.Hr = MatrixXd::Zero(w.nv + 1, w.nv + 1);
-      w.K = MatrixXd::Zero(std::max(w.nu, 1), nx + 1);
+      w.Kt = MatrixXd::Zero(nx + 1, std::max(w.nu, 1));
       w.P = MatrixXd::Zero(nx, nx);
       w.p = VectorXd::Zero(nx);
       w.Gp = MatrixXd::Zero(nx, nx);
@@ -194,6 +207,29 @@ struct RiccatiIpmSolver::Impl {
     }
     filter.assign(256, {0.0, 0.0});
     sol.resize(p);
+    readDynamicsSparsity();
+  }
+
+  void readDynamicsSparsity() {
+    BoolMatrix pa(nx, nx), pb(nx, nu);
+    for (int k = 0; k < N; ++k) {
+      Work& w = wk[k];
+      pa.setConstant(true);
+      pb.setConstant(true);
+      prob.model().dynamicsSparsity(k, pa, pb);
+      const int nnz = static_cast<int>(pa.count() + pb.count());
+      w.sparse_ba = nnz < opt.sparse_dynamics_density * nx * w.nv;
+      if (!w.sparse_ba) continue;
+      w.ba_colptr.assign(w.nv + 1, 0);
+      w.ba_row.clear();
+      w.ba_row.reserve(nnz);
+      for (int j = 0; j < w.nv; ++j) {
+        for (int i = 0; i < nx; ++i)
+          if (j < nu ? pb(i, j) : pa(i, j - nu)) w.ba_row.push_back(i);
+        w.ba_colptr[j + 1] = static_cast<int>(w.ba_row.size());
+      }
+      w.PBAt = MatrixXd::Zero(w.nv, nx);
+    }
   }
 
   // ---------------------------------------------------------------------------------------
@@ -371,12 +407,23 @@ struct RiccatiIpmSolver::Impl {
 
   // ---------------------------------------------------------------------------------------
   // Newton system: condensation of the inequalities into H, h.
-  void condense(double mu_) {
+  // Returns false when the model's constraint Hessian failed or is not finite.
+  bool condense(double mu_, bool exact) {
+    StageModel& model = prob.model();
+    exact = exact && model.hasConstraintHessian();
     for (int k = 0; k <= N; ++k) {
       Work& w = wk[k];
       const Eval& e = ev[k];
       const Vars& v = cur[k];
       w.H = w.Hcost;
+      if (exact) {
+        // H is [u; x] ordered; the recursion reads its lower triangle only
+        if (!model.constraintHessian(k, v.x, v.u, k < N ? cur[k + 1].lam : empty_u, v.mu.head(w.nc),
+                                     v.z.head(w.ng), w.H.bottomRightCorner(nx, nx),
+                                     w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu)))
+          return false;
+        if (!w.H.allFinite()) return false;
+      }
       w.h = e.gradf;
       const int n = ni(k);
       for (int i = 0; i < n; ++i) {
@@ -398,6 +445,7 @@ struct RiccatiIpmSolver::Impl {
       }
       if (k < N) w.b = e.f - cur[k + 1].x;
     }
+    return true;
   }
 
   // Row echelon reduction of rows [r0, m) of E on the x columns [c0, c0+nx); returns the rank
@@ -468,24 +516,48 @@ struct RiccatiIpmSolver::Impl {
       Hbar.triangularView<Eigen::Lower>() = w.H;
       Hbar.diagonal().array() += delta;
       bool chol = false;
-      if (kCholeskyProduct) {
+      if (kCholeskyProduct && !w.sparse_ba) {
         w.Lp = wn.P;
         Eigen::Ref<MatrixXd> Lr(w.Lp);
         Eigen::LLT<Eigen::Ref<MatrixXd>> lltp(Lr);
         chol = lltp.info() == Eigen::Success;
       }
       w.hg = w.h;
-      w.hg.noalias() += e.BA.transpose() * wn.p;
-      if (chol) {
-        w.PBA.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * e.BA;
-        Hbar.selfadjointView<Eigen::Lower>().rankUpdate(w.PBA.transpose());
-        w.tx.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * w.b;
-        w.hg.noalias() += w.PBA.transpose() * w.tx;
-      } else {  // plain products (AVX builds, or P only semidefinite)
-        w.PBA.noalias() = wn.P * e.BA;
-        Hbar.noalias() += e.BA.transpose() * w.PBA;
-        w.tx.noalias() = wn.P * w.b;
-        w.hg.noalias() += e.BA.transpose() * w.tx;
+      if (w.sparse_ba) {
+        // BA' P BA and BA'(P b + p) over the structural non-zeros of BA (contiguous axpys)
+        const int* cp = w.ba_colptr.data();
+        const int* ri = w.ba_row.data();
+        for (int j = 0; j < nv; ++j) {
+          double* col = &w.PBA(0, j);
+          std::fill(col, col + nx, 0.0);
+          for (int t = cp[j]; t < cp[j + 1]; ++t) axpy(nx, e.BA(ri[t], j), &wn.P(0, ri[t]), col);
+        }
+        w.PBAt = w.PBA.transpose();
+        for (int j = 0; j < nv; ++j) {
+          double* col = &w.Ha(j, j);
+          for (int t = cp[j]; t < cp[j + 1]; ++t)
+            axpy(nv - j, e.BA(ri[t], j), &w.PBAt(j, ri[t]), col);
+        }
+        w.tx = wn.p;
+        w.tx.noalias() += wn.P * w.b;
+        for (int j = 0; j < nv; ++j) {
+          double acc = 0.0;
+          for (int t = cp[j]; t < cp[j + 1]; ++t) acc += e.BA(ri[t], j) * w.tx[ri[t]];
+          w.hg[j] += acc;
+        }
+      } else {
+        w.hg.noalias() += e.BA.transpose() * wn.p;
+        if (chol) {
+          w.PBA.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * e.BA;
+          Hbar.selfadjointView<Eigen::Lower>().rankUpdate(w.PBA.transpose());
+          w.tx.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * w.b;
+          w.hg.noalias() += w.PBA.transpose() * w.tx;
+        } else {  // plain products (AVX builds, or P only semidefinite)
+          w.PBA.noalias() = wn.P * e.BA;
+          Hbar.noalias() += e.BA.transpose() * w.PBA;
+          w.tx.noalias() = wn.P * w.b;
+          w.hg.noalias() += e.BA.transpose() * w.tx;
+        }
       }
       w.Ha.row(nv).head(nv) = w.hg.transpose();
       w.Ha(nv, nv) = 0.0;
@@ -544,48 +616,91 @@ struct RiccatiIpmSolver::Impl {
         w.mk = 0;
         w.inconsistency = 0.0;
       }
-      // symmetric permutation of the u part of Ha into Hp
+      // Reduction onto [u2; x; 1] in the permuted order (pidx): with u1 = W [u2; x; 1],
+      // Hr = Hp22 + Z'W + W'Z, Z = Hp12 + 1/2 Hp11 W (lower triangles only). The inner
+      // dimensions here are rho and nz (a few rows), where column axpys beat Eigen's packed
+      // GEMM kernels by a wide margin.
       const int na = nv + 1;
-      for (int j = 0; j < na; ++j) {
-        const int pj = j < nu ? w.perm[j] : j;
-        for (int i = 0; i < na; ++i) {
-          const int pi = i < nu ? w.perm[i] : i;
-          w.Hp(i, j) = pi >= pj ? w.Ha(pi, pj) : w.Ha(pj, pi);
+      const int rho = w.rho, n2 = na - rho, nz = nu - rho;
+      int* pidx = w.pidx.data();
+      for (int i = 0; i < na; ++i) pidx[i] = i < nu ? w.perm[i] : i;
+      auto ha = [&](int i, int j) { return i >= j ? w.Ha(i, j) : w.Ha(j, i); };
+      auto Hr = w.Hr.topLeftCorner(n2, n2);
+      // gather the lower triangle of Hp22; the x and 1 rows/columns are not permuted
+      for (int j = 0; j < n2; ++j) {
+        const int pj = pidx[rho + j];
+        if (rho + j >= nu) {
+          Hr.col(j).tail(n2 - j) = w.Ha.col(pj).tail(n2 - j);
+        } else {
+          for (int i = j; i < n2; ++i) Hr(i, j) = ha(pidx[rho + i], pj);
         }
       }
-      const int rho = w.rho, n2 = na - rho, nz = nu - rho;
-      auto Hr = w.Hr.topLeftCorner(n2, n2);
       if (rho > 0) {
-        auto Wb = w.W.topLeftCorner(rho, n2);
-        Wb = -w.E.block(0, rho, rho, n2);
-        w.E.topLeftCorner(rho, rho).triangularView<Eigen::Upper>().solveInPlace(Wb);
-        auto Yb = w.Y.topLeftCorner(rho, n2);
-        Yb = w.Hp.block(0, rho, rho, n2);
-        Yb.noalias() += w.Hp.topLeftCorner(rho, rho) * Wb;
-        Hr = w.Hp.bottomRightCorner(n2, n2);
-        Hr.noalias() += w.Hp.block(0, rho, rho, n2).transpose() * Wb;
-        Hr.noalias() += Wb.transpose() * Yb;
-      } else {
-        Hr = w.Hp;
+        // Hp1t = (rows [0, rho) of Hp)', W' by back substitution on U11 = E[0:rho, 0:rho]
+        for (int t = 0; t < rho; ++t)
+          for (int i = 0; i < na; ++i) w.Hp1t(i, t) = ha(pidx[i], pidx[t]);
+        for (int t = rho - 1; t >= 0; --t) {
+          double* wt = &w.Wt(0, t);
+          for (int i = 0; i < n2; ++i) wt[i] = -w.E(t, rho + i);
+          for (int r = t + 1; r < rho; ++r) axpy(n2, -w.E(t, r), &w.Wt(0, r), wt);
+          const double inv = 1.0 / w.E(t, t);
+          for (int i = 0; i < n2; ++i) wt[i] *= inv;
+        }
+        for (int t = 0; t < rho; ++t) {
+          double* zt = &w.Zt(0, t);
+          std::copy_n(&w.Hp1t(rho, t), n2, zt);
+          for (int r = 0; r < rho; ++r) axpy(n2, 0.5 * w.Hp1t(r, t), &w.Wt(0, r), zt);
+        }
+        for (int j = 0; j < n2; ++j) {
+          double* hc = &w.Hr(j, j);
+          for (int t = 0; t < rho; ++t) {
+            axpy(n2 - j, w.Wt(j, t), &w.Zt(j, t), hc);
+            axpy(n2 - j, w.Zt(j, t), &w.Wt(j, t), hc);
+          }
+        }
       }
-      // Riccati step on the free inputs u2
+      // Riccati step on the free inputs u2: Ruu = L L', V' = Hr[u2 rows..]' L^-T,
+      // P = Qxx - Vx' Vx, p = q - Vx' v1, K' = -V' L^-1
+      MatrixXd& P = w.P;
       if (nz > 0) {
         Eigen::Ref<MatrixXd> Ruu = w.Hr.topLeftCorner(nz, nz);
         Eigen::LLT<Eigen::Ref<MatrixXd>> llt(Ruu);
         if (llt.info() != Eigen::Success) return false;
-        auto V = w.Hr.block(0, nz, nz, nx + 1);
-        llt.matrixL().solveInPlace(V);
-        w.P = w.Hr.block(nz, nz, nx, nx);
-        w.P.noalias() -= V.leftCols(nx).transpose() * V.leftCols(nx);
-        w.p = w.Hr.col(nz + nx).segment(nz, nx);
-        w.p.noalias() -= V.leftCols(nx).transpose() * V.col(nx);
-        llt.matrixU().solveInPlace(V);
-        w.K.topRows(nz) = -V;
+        const auto Lr = w.Hr.topLeftCorner(nz, nz);
+        // V' = rows [nz, n2) x columns [0, nz) of Hr ((nx+1) x nz), overwritten in place
+        auto Vt = [&](int i, int t) -> double& { return w.Hr(nz + i, t); };
+        for (int t = 0; t < nz; ++t) {
+          double* vt = &Vt(0, t);
+          for (int r = 0; r < t; ++r) axpy(nx + 1, -Lr(t, r), &Vt(0, r), vt);
+          const double inv = 1.0 / Lr(t, t);
+          for (int i = 0; i <= nx; ++i) vt[i] *= inv;
+        }
+        for (int j = 0; j < nx; ++j) {
+          double* pc = &P(j, j);
+          std::copy_n(&w.Hr(nz + j, nz + j), nx - j, pc);
+          for (int t = 0; t < nz; ++t) axpy(nx - j, -Vt(j, t), &Vt(j, t), pc);
+        }
+        for (int i = 0; i < nx; ++i) {
+          double acc = w.Hr(nz + nx, nz + i);
+          for (int t = 0; t < nz; ++t) acc -= Vt(i, t) * Vt(nx, t);
+          w.p[i] = acc;
+        }
+        // Kt ((nx+1) x nz): u2 = Kt' [x; 1]
+        for (int t = nz - 1; t >= 0; --t) {
+          double* kt = &w.Kt(0, t);
+          for (int i = 0; i <= nx; ++i) kt[i] = -Vt(i, t);
+          for (int r = t + 1; r < nz; ++r) axpy(nx + 1, -Lr(r, t), &w.Kt(0, r), kt);
+          const double inv = 1.0 / Lr(t, t);
+          for (int i = 0; i <= nx; ++i) kt[i] *= inv;
+        }
       } else {
-        w.P = w.Hr.block(0, 0, nx, nx);
-        w.p = w.Hr.col(nx).head(nx);
+        for (int j = 0; j < nx; ++j) P.col(j).tail(nx - j) = w.Hr.col(j).segment(j, nx - j);
+        for (int i = 0; i < nx; ++i) w.p[i] = w.Hr(nx, i);
       }
-      if (!w.P.allFinite()) return false;
+      for (int j = 1; j < nx; ++j)
+        for (int i = 0; i < j; ++i) P(i, j) = P(j, i);
+      // a NaN or Inf anywhere makes the sum non-finite (overflow only errs on the safe side)
+      if (!std::isfinite(P.sum() + w.p.sum())) return false;
     }
     return true;
   }
@@ -618,20 +733,21 @@ struct RiccatiIpmSolver::Impl {
       // up = [u1; u2; x; 1] in permuted order
       auto u2 = w.up.segment(rho, nz);
       if (nz > 0) {
-        u2.noalias() = w.K.topLeftCorner(nz, nx) * w.dx;
-        u2 += w.K.col(nx).head(nz);
+        u2.noalias() = w.Kt.topLeftCorner(nx, nz).transpose() * w.dx;
+        u2 += w.Kt.row(nx).head(nz).transpose();
       }
       w.up.segment(nu, nx) = w.dx;
       w.up[nv] = 1.0;
       if (rho > 0)
-        w.up.head(rho).noalias() = w.W.topLeftCorner(rho, nv + 1 - rho) * w.up.tail(nv + 1 - rho);
+        w.up.head(rho).noalias() =
+            w.Wt.topLeftCorner(nv + 1 - rho, rho).transpose() * w.up.tail(nv + 1 - rho);
       for (int i = 0; i < nu; ++i) w.du[w.perm[i]] = w.up[i];
       // multipliers of the stage's constraint rows
       const int m = w.m;
       if (m > 0) {
         w.etat.head(m).setZero();
         if (rho > 0) {
-          w.gv.head(rho).noalias() = w.Hp.topRows(rho) * w.up;
+          w.gv.head(rho).noalias() = w.Hp1t.leftCols(rho).transpose() * w.up;
           auto e1 = w.etat.head(rho);
           e1 = -w.gv.head(rho);
           w.E.topLeftCorner(rho, rho).transpose().triangularView<Eigen::Lower>().solveInPlace(e1);
@@ -885,6 +1001,15 @@ struct RiccatiIpmSolver::Impl {
       }
     }
     initSlacks(warm, mu);
+    if (warm && have_duals && opt.warm_barrier_from_complementarity) {
+      // a warm start near a solution has s z ~ the last barrier: start there, not at
+      // mu_init_warm, or the first iterations only re-centre and come back
+      double sum = 0.0;
+      int n = 0;
+      for (int k = 0; k <= N; ++k)
+        for (int i = 0; i < ni(k); ++i) sum += cur[k].s[i] * cur[k].z[i], ++n;
+      if (n > 0) mu = std::min(mu, std::max({opt.mu_min, opt.tol / 10.0, sum / n}));
+    }
     nfilter = 0;
     double theta, phi, cost;
     meritValues(cur, ev, mu, theta, phi, cost);
@@ -945,8 +1070,8 @@ struct RiccatiIpmSolver::Impl {
       if (seconds(t0, Clock::now()) > opt.time_limit_s)
         return finish(SolverStatus::TimeLimit, t0, best_err, err);
       // Newton step
-      condense(mu);
-      if (!factorise()) return finish(SolverStatus::NumericalFailure, t0, best_err, err);
+      if (!condense(mu, opt.exact_hessian) || !factorise())
+        return finish(SolverStatus::NumericalFailure, t0, best_err, err);
       wk[0].tx = prob.x0 - cur[0].x;
       forward(wk[0].tx);
       const double inc = inconsistency();
@@ -1071,8 +1196,7 @@ struct RiccatiIpmSolver::Impl {
           if (!(v.z[i] > 0.0)) v.z[i] = mu / v.s[i];
         }
     }
-    condense(mu);
-    if (!factorise()) {
+    if (!condense(mu, opt.rti_exact_hessian) || !factorise()) {
       status = SolverStatus::NumericalFailure;
       return status;
     }
@@ -1229,8 +1353,7 @@ bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
     I.have_guess = true;
   }
   I.mu = mu;
-  I.condense(mu);
-  if (!I.backward(0.0)) return false;
+  if (!I.condense(mu, I.opt.exact_hessian) || !I.backward(0.0)) return false;
   const Eigen::VectorXd dx0 = I.prob.x0 - I.cur[0].x;
   I.forward(dx0);
   const int N = I.N, nx = I.nx;

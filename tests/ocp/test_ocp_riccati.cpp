@@ -262,3 +262,35 @@ TEST(OcpModels, SparsityPatternsCoverJacobians) {
     }
   }
 }
+
+// The products with [B A] over StageModel::dynamicsSparsity() give the same Newton step and the
+// same solution as the dense products.
+TEST(RiccatiIpm, SparseDynamicsProductsEqualDense) {
+  for (int which = 0; which < 2; ++which) {
+    OcpProblem p = which ? MassChainModel::makeProblem(12) : WheeledPlanarModel::makeProblem(20);
+    RiccatiIpmSolver::Options dense_opt, sparse_opt;
+    dense_opt.sparse_dynamics_density = 0.0;    // never sparse
+    sparse_opt.sparse_dynamics_density = 1.01;  // sparse whenever a pattern is given
+    RiccatiIpmSolver dense(p, dense_opt), sparse(p, sparse_opt);
+    NewtonSystemDump a, b;
+    ASSERT_TRUE(dense.debugNewtonStep(1e-2, a));
+    ASSERT_TRUE(sparse.debugNewtonStep(1e-2, b));
+    double d = 0.0, s = 1.0;
+    for (int k = 0; k <= p.N(); ++k) {
+      d = std::max({d, (a.dx[k] - b.dx[k]).lpNorm<Eigen::Infinity>(),
+                    (a.du[k] - b.du[k]).lpNorm<Eigen::Infinity>(),
+                    (a.lam[k] - b.lam[k]).lpNorm<Eigen::Infinity>()});
+      s = std::max({s, a.dx[k].lpNorm<Eigen::Infinity>(), a.lam[k].lpNorm<Eigen::Infinity>()});
+    }
+    EXPECT_LE(d / s, 1e-10) << (which ? "chain" : "wheeled");
+    dense.reset();
+    sparse.reset();
+    ASSERT_EQ(dense.solve(), SolverStatus::Solved);
+    ASSERT_EQ(sparse.solve(), SolverStatus::Solved);
+    // (rounding differs, so the line searches may take different paths to the same optimum)
+    double dx = 0.0;
+    for (int k = 0; k <= p.N(); ++k)
+      dx = std::max(dx, (dense.solution().x[k] - sparse.solution().x[k]).lpNorm<Eigen::Infinity>());
+    EXPECT_LE(dx, 1e-6);
+  }
+}

@@ -59,6 +59,34 @@ class StageModel {
     return true;
   }
 
+  /// True when constraintHessian() is implemented; the solvers then use the exact Lagrangian
+  /// Hessian (CommonSolverOptions::exact_hessian), otherwise Gauss-Newton (the cost's Hessian).
+  virtual bool hasConstraintHessian() const { return false; }
+  /// Adds (+=) the constraint curvature of stage k at (x, u),
+  ///   sum_i lam_next_i d2F_k,i + sum_j mu_j d2c_k,j + sum_l z_l d2g_k,l   (d2 w.r.t. [x; u]),
+  /// into the blocks Hxx (nx x nx, both triangles), Hxu = d2/dx du (nx x nu) and Huu (nu x nu,
+  /// both triangles) of the Lagrangian Hessian. lam_next is the multiplier of
+  /// x_{k+1} = F_k(x, u) (size nx; size 0 at k = N), mu and z those of the current
+  /// equalities / inequalities (sizes numEqualities(k), numInequalities(k)); the signs follow
+  /// OcpSolution's Lagrangian. Must not allocate; return false on failure.
+  virtual bool constraintHessian(int k, const ConstVecRef& x, const ConstVecRef& u,
+                                 const ConstVecRef& lam_next, const ConstVecRef& mu,
+                                 const ConstVecRef& z, MatRef Hxx, MatRef Hxu, MatRef Huu) {
+    (void)k, (void)x, (void)u, (void)lam_next, (void)mu, (void)z, (void)Hxx, (void)Hxu, (void)Huu;
+    return false;
+  }
+  /// Optional structural sparsity of constraintHessian() at stage k for the current sizes
+  /// (true = may be nonzero; Hxx and Huu: both triangles); the default is dense. Only the sparse
+  /// (Ipopt) back end uses it. Must not depend on the evaluation point.
+  virtual void constraintHessianSparsity(int k, Eigen::Ref<BoolMatrix> Hxx,
+                                         Eigen::Ref<BoolMatrix> Hxu,
+                                         Eigen::Ref<BoolMatrix> Huu) const {
+    (void)k;
+    Hxx.setConstant(true);
+    Hxu.setConstant(true);
+    Huu.setConstant(true);
+  }
+
   /// Optional structural sparsity of the constraint Jacobians of stage k at its current sizes
   /// (true = may be nonzero); the default is dense. Only the sparse (Ipopt) back end uses it.
   virtual void constraintSparsity(int k, Eigen::Ref<BoolMatrix> Cx, Eigen::Ref<BoolMatrix> Cu,

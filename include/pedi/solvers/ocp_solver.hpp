@@ -37,7 +37,12 @@ struct CommonSolverOptions {
   double time_limit_s = 1e9;   ///< wall clock
   double tol = 1e-8;           ///< on primal, dual (scaled) and complementarity residuals
   double mu_init = 1e-1;       ///< initial barrier parameter for a cold start
-  double mu_init_warm = 1e-3;  ///< initial barrier parameter when warm-started
+  double mu_init_warm = 1e-5;  ///< initial barrier parameter when warm-started (an upper bound
+                               ///< for the Riccati IPM, see warm_barrier_from_complementarity)
+  /// Newton Hessian: the exact Lagrangian Hessian (cost + StageModel::constraintHessian) when
+  /// the model provides it; false, or a model without it: Gauss-Newton (the cost's Hessian only,
+  /// linear convergence of the multipliers).
+  bool exact_hessian = true;
 };
 
 class OcpSolver {

@@ -27,8 +27,15 @@ struct RiccatiIpmOptions : CommonSolverOptions {
   double kappa_eps = 10.0;        ///< barrier subproblem tolerance factor
   double tau_min = 0.99;          ///< fraction-to-boundary
   double slack_push = 1e-2;       ///< cold start: s >= slack_push * max(1, |g|)
-  double slack_push_warm = 1e-4;  ///< warm start push
+  double slack_push_warm = 1e-6;  ///< warm start push (s >= push max(1, |g|))
   double mu_rti = 1e-3;           ///< barrier parameter of the real-time iteration
+  /// Warm start (with duals): the initial barrier is the mean complementarity s'z/n of the
+  /// warm iterate, clipped to [max(mu_min, tol/10), mu_init_warm].
+  bool warm_barrier_from_complementarity = true;
+  bool rti_exact_hessian = false;  ///< prepare(): exact Hessian (else Gauss-Newton, convex)
+  /// Products with [B A] use StageModel::dynamicsSparsity() (read once, at construction) when
+  /// its density is below this; 0 disables (always dense).
+  double sparse_dynamics_density = 0.5;
   double bound_relax =
       1e-8;                  ///< inequalities relaxed to g <= bound_relax*max(1,|bound|) (as Ipopt)
   double pivot_tol = 1e-10;  ///< rank decision in the constraint elimination (relative)
