@@ -46,13 +46,15 @@ def count_ops(stmts):
 class FunctionSpec:
     """One emitted function: named array inputs, stacked outputs, Jacobians wrt chosen inputs."""
 
-    def __init__(self, tape, name, doc, inputs, outputs, out_name, jac_wrt=(), scalar_inputs=()):
+    def __init__(self, tape, name, doc, inputs, outputs, out_name, jac_wrt=(), scalar_inputs=(),
+                 hessian=True):
         self.tape, self.name, self.doc = tape, name, doc
         self.inputs = inputs  # list of (name, symbols)  (symbols only for differentiable ones)
         self.outputs = outputs  # list of expressions
         self.out_name = out_name
         self.jac_wrt = list(jac_wrt)  # names of inputs
         self.scalar_inputs = list(scalar_inputs)
+        self.hessian = hessian and bool(self.jac_wrt)  # also emit F_hess / F_hess_nz
 
 
 def _reads(stmts, extra_exprs, input_syms):
@@ -155,7 +157,64 @@ def emit_function(spec, P_syms):
     info["ops_jac"] = ops_jac
     info["jac"] = [(n, m, len(ents)) for n, m, ents in blocks]
     info["pattern"] = {n: [(o, j) for o, j, _ in ents] for n, m, ents in blocks}
+    if spec.hessian:
+        d, df, hinfo = _emit_hessian(spec, outs, wrt_syms, in_syms, sig_in)
+        decl += d
+        defs += df
+        info["hess"] = hinfo
     return decl, defs, info
+
+
+def _emit_hessian(spec, outs, wrt_syms, in_syms, sig_in):
+    """F_hess / F_hess_nz: H = sum_i w_i d^2 y_i / dz^2, z = the Jacobian's inputs stacked.
+
+    The pattern is the lower triangle (row >= col) in column-major order; the dense variant is
+    the non-zero one scattered into both triangles."""
+    t = spec.tape
+    nout, nz = len(outs), len(wrt_syms)
+    w_syms = t.input("w", nout)
+    low = spec.tape.weighted_hessian(outs, w_syms, wrt_syms)
+    ents = sorted(((c, r, v) for (r, c), v in low.items()))  # column-major
+    vals = [v for _, _, v in ents]
+    # values are symbols, numbers or c*symbol (Tape.let leaves those to the compiler)
+    stmts = t.schedule(sorted(set().union(*(sp.sympify(v).free_symbols for v in vals)),
+                              key=lambda z: z.name))
+    ops = count_ops(stmts)
+    name, z = spec.name, "; ".join(spec.jac_wrt)
+    rows = ", ".join(str(r) for _, r, _ in ents) or "0"
+    cols = ", ".join(str(c) for c, _, _ in ents) or "0"
+    sig = f"{sig_in}, const double* w"
+    decl = [f"/// Sparsity of the lower triangle (row >= col) of {name}_hess ({nz}x{nz}, z = [{z}], "
+            f"column-major order): {len(ents)} non-zeros.",
+            f"inline constexpr int {name}_hess_dim = {nz};",
+            f"inline constexpr int {name}_hess_nnz = {len(ents)};",
+            f"inline constexpr int {name}_hess_rows[] = {{{rows}}};",
+            f"inline constexpr int {name}_hess_cols[] = {{{cols}}};",
+            f"/// Weighted Hessian H = sum_i w_i d^2 {spec.out_name}_i / dz^2, z = [{z}], "
+            f"w[{nout}] (one weight per output of {name}) -> H[{nz}x{nz}], dense column-major, "
+            f"both triangles written. {ops} scalar operations.",
+            f"void {name}_hess({sig}, double* H);",
+            f"/// The lower-triangle non-zeros of {name}_hess only, in the order of "
+            f"{name}_hess_rows/_cols.",
+            f"void {name}_hess_nz({sig}, double* H_nz);"]
+    body = _reads(stmts, vals, in_syms + [("w", w_syms)])
+    read = {line.split(" = ")[1].split("[")[0] for line in body}
+    body += [f"  (void){n};" for n, _ in in_syms + [("w", w_syms)] if n not in read]
+    body += _body(stmts) + [f"  H_nz[{k}] = {ccode(v)};" for k, (_, _, v) in enumerate(ents)]
+    defs = [f"void {name}_hess_nz({sig}, double* H_nz) {{"] + body + ["}", ""]
+    in_args = ", ".join(n for n, _ in spec.inputs) + ", p, w"
+    defs += [f"void {name}_hess({sig}, double* H) {{",
+             f"  double nz[{max(len(ents), 1)}];",
+             f"  {name}_hess_nz({in_args}, nz);",
+             f"  std::memset(H, 0, sizeof(double) * {nz * nz});",
+             f"  for (int k = 0; k < {name}_hess_nnz; ++k) {{",
+             f"    const int r = {name}_hess_rows[k], c = {name}_hess_cols[k];",
+             f"    H[c * {nz} + r] = nz[k];",
+             f"    H[r * {nz} + c] = nz[k];",
+             "  }",
+             "}", ""]
+    hinfo = dict(dim=nz, nnz=len(ents), ops=ops, pattern=[(r, c) for c, r, _ in ents])
+    return decl, defs, hinfo
 
 
 def emit_step(model_name, qdd_info, nq, nu):

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Generates the TRB / TRBO / planar TRBO models and their exact Jacobians as plain C++.
+"""Generates the TRB / TRBO / planar TRBO models, their exact Jacobians and weighted Hessians as
+plain C++.
 
 Usage: generate.py --out <repo root> [--namespace pedi::generated]
 Writes include/pedi/generated/*.hpp and src/generated/*.cpp (see docs/codegen.md).
@@ -88,7 +89,8 @@ def main():
     lay += [f"inline constexpr int kNumParams = {nparams};", "", f"}}  // namespace {ns}"]
     write(os.path.join(inc, "param_layout.hpp"), lay)
 
-    registry = []  # (function name, inputs [(name,size)], outputs [(name,size)], primal, wrt)
+    # (function name, inputs [(name,size)], outputs [(name,size)], primal, wrt, p index, hessian_of)
+    registry = []
     summary = []
     for name in ("trb", "trbo1d", "sagittal", "frontal"):
         t_start = time.time()
@@ -120,22 +122,30 @@ def main():
               else os.path.join(src, f"{ns_dir}_{name}.cpp"), cpp)
         for info in infos:
             ins = info["inputs"] + [("p", nparams)]
-            registry.append((info["name"], ins, [(info["out_name"], info["nout"])], -1, []))
+            registry.append((info["name"], ins, [(info["out_name"], info["nout"])], -1, [],
+                             len(ins) - 1, -1))
             prim = len(registry) - 1
             if info["jac"]:
                 outs = [(info["out_name"], info["nout"])] + [
                     (f"{info['out_name']}_{n}", info["nout"] * m) for n, m, _ in info["jac"]]
                 wrt = [[n for n, _ in info["inputs"]].index(n) for n, _, _ in info["jac"]]
-                registry.append((info["name"] + "_jac", ins, outs, prim, wrt))
+                registry.append((info["name"] + "_jac", ins, outs, prim, wrt, len(ins) - 1, -1))
+            hess = info.get("hess")
+            if hess:
+                registry.append((info["name"] + "_hess", ins + [("w", info["nout"])],
+                                 [("H", hess["dim"] ** 2)], -1, [], len(ins) - 1,
+                                 len(registry) - 1))
             summary.append(f"{info['name']}: {info['ops_primal']} ops"
                            + (f", with Jacobians {info['ops_jac']} ops ("
                               + ", ".join(f"d/d{n} {k} nnz" for n, _, k in info["jac"]) + ")"
-                              if info["jac"] else ""))
+                              if info["jac"] else "")
+                           + (f", weighted Hessian {hess['ops']} ops ({hess['nnz']} nnz in the "
+                              f"lower triangle of {hess['dim']}x{hess['dim']})" if hess else ""))
         sins = [("x", nx), ("u", nu), ("p", nparams), ("dt", 1)]
-        registry.append((f"{name}_step", sins, [("x_next", nx)], -1, []))
+        registry.append((f"{name}_step", sins, [("x_next", nx)], -1, [], 2, -1))
         prim = len(registry) - 1
         registry.append((f"{name}_step_jac", sins,
-                         [("x_next", nx), ("A", nx * nx), ("B", nx * nu)], prim, [0, 1]))
+                         [("x_next", nx), ("A", nx * nx), ("B", nx * nu)], prim, [0, 1], 2, -1))
         print(f"[codegen] {name}: {time.time() - t_start:.1f} s", flush=True)
 
     # Registry: a uniform view of every function, for generic tests and the drift check.
@@ -150,6 +160,9 @@ def main():
         "  int output_sizes[4];",
         "  int primal;            ///< for a Jacobian function: index of its value function, else -1",
         "  int jac_wrt[3];        ///< for a Jacobian function: input index of each Jacobian output",
+        "  int param_input;       ///< index of p among the inputs",
+        "  int hessian_of;        ///< for a weighted Hessian F_hess(inputs, p, w, H): index of",
+        "                         ///< F_jac (H is d^2(w' F)/dz^2, z = its Jacobian inputs), else -1",
         "  void (*eval)(const double* const* in, double* const* out);",
         "};", "",
         f"inline constexpr int kNumGeneratedFunctions = {len(registry)};",
@@ -161,7 +174,7 @@ def main():
     reg_c = banner(ns) + ["", '#include "pedi/generated/registry.hpp"', ""] + [
         f'#include "pedi/generated/{m}.hpp"' for m in ("trb", "trbo1d", "sagittal", "frontal")] + [
         "", f"namespace {ns} {{", "namespace {", ""]
-    for fname, ins, outs, prim, wrt in registry:
+    for fname, ins, outs, prim, wrt, _, _ in registry:
         if fname.endswith("_step") or fname.endswith("_step_jac"):
             call_in = "in[0], in[1], in[2], in[3][0]"
         else:
@@ -171,12 +184,12 @@ def main():
                      f"{{ {fname}({call_in}, {call_out}); }}")
     reg_c += ["", "}  // namespace", "",
               "const GeneratedFunction kGeneratedFunctions[kNumGeneratedFunctions] = {"]
-    for fname, ins, outs, prim, wrt in registry:
+    for fname, ins, outs, prim, wrt, pin, hof in registry:
         isz = ", ".join(str(n) for _, n in ins)
         osz = ", ".join(str(n) for _, n in outs)
         w = ", ".join(str(k) for k in wrt) or "-1"
         reg_c.append(f'    {{"{fname}", {len(ins)}, {{{isz}}}, {len(outs)}, {{{osz}}}, {prim}, '
-                     f"{{{w}}}, &{fname}_generic}},")
+                     f"{{{w}}}, {pin}, {hof}, &{fname}_generic}},")
     reg_c += ["};", "", "const char* const kGeneratedOpCounts ="]
     reg_c += [f'    "{line}\\n"' for line in summary] + ["    ;", "", f"}}  // namespace {ns}"]
     write(os.path.join(src, "registry.cpp") if ns == "pedi::generated"

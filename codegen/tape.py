@@ -10,8 +10,11 @@ symbols, and derivatives are propagated by the chain rule over the assignments:
 * `reverse_jacobian` (reverse mode) gives d(outputs)/d(inputs) as new assignments. Reverse mode
   is the right one here: the 14 accelerations depend on up to 23 of the 42 inputs, while each
   intermediate feeds only a few outputs (the torso's 3x3 chains collapse into one 3x3 product).
+* `weighted_hessian` (reverse over reverse): `vjp` gives g = J' w as new assignments (one
+  reverse sweep seeded with weight symbols), and `reverse_jacobian(g, wrt)` then gives
+  H = dg/dz = sum_i w_i d^2 y_i / dz^2; only the lower triangle is kept.
 
-Structural zeros never appear, so the Jacobians' sparsity patterns fall out exactly.
+Structural zeros never appear, so the Jacobians' and Hessians' sparsity patterns fall out exactly.
 """
 
 import sympy as sp
@@ -24,7 +27,9 @@ class Tape:
         self.defs = {}  # Symbol -> expr
         self.inputs = {}  # group -> list of Symbols
         self.input_index = {}  # Symbol -> (group, index)
-        self._count = 0
+        self._counts = {prefix: 0}  # per symbol prefix
+        self.dedupe = False  # let() returns the symbol of an identical earlier expression
+        self._memo = {}  # expr -> first symbol recorded for it
 
     # ---- building ------------------------------------------------------------------------
     def input(self, group, n):
@@ -42,10 +47,16 @@ class Tape:
         if (expr.is_Mul and len(expr.args) == 2 and expr.args[0].is_Number
                 and expr.args[1].is_Symbol):
             return expr  # c*s: let the compiler fold it where it is used
-        s = sp.Symbol(f"{self.prefix}{self._count}", real=True)
-        self._count += 1
+        if self.dedupe:
+            known = self._memo.get(expr)
+            if known is not None:
+                return known
+        k = self._counts.setdefault(self.prefix, 0)
+        self._counts[self.prefix] = k + 1
+        s = sp.Symbol(f"{self.prefix}{k}", real=True)
         self.stmts.append((s, expr))
         self.defs[s] = expr
+        self._memo.setdefault(expr, s)
         return s
 
     def vec(self, exprs):
@@ -106,6 +117,51 @@ class Tape:
                     if v != 0:
                         jac[(o, wrt_index[a])] = v
         return outs, jac
+
+    def vjp(self, outputs, weights, wrt):
+        """Vector-Jacobian product g = J' w as tape symbols: g[j] = sum_o weights[o] d outputs[o]
+        / d wrt[j] (0 where structurally zero). One reverse sweep with scalar adjoints seeded by
+        `weights` (symbols or expressions that are never differentiated, e.g. an input group).
+        """
+        outs = [self.let(o) for o in outputs]
+        wrt_index = {s: j for j, s in enumerate(wrt)}
+        contrib = {}  # symbol -> [terms of its adjoint]
+        for s, w in zip(outs, weights):
+            if s.is_Symbol and w != 0:
+                contrib.setdefault(s, []).append(w)
+        needed = self._ancestors(outs)
+        for s, e in reversed(self.stmts):
+            if s not in needed or s not in contrib:
+                continue
+            adj = self.let(sp.Add(*contrib.pop(s)))
+            if adj == 0:
+                continue
+            for a in sorted(e.free_symbols, key=lambda z: z.name):
+                if a not in self.defs and a not in wrt_index:
+                    continue  # parameter, weight or non-differentiated input
+                da = self.let(sp.diff(e, a))
+                if da == 0:
+                    continue
+                contrib.setdefault(a, []).append(da * adj if da != 1 else adj)
+        return [self.let(sp.Add(*contrib[s])) if s in contrib else sp.Integer(0) for s in wrt]
+
+    def weighted_hessian(self, outputs, weights, wrt, prefix="h"):
+        """Lower triangle of H = sum_o weights[o] d^2 outputs[o] / d wrt^2 as {(r, c): value} with
+        r >= c, exact and sparse: reverse over the reverse sweep of `vjp` (H = d(J' w)/d wrt).
+        Only the lower triangle is kept (the schedule then drops the upper one's statements).
+
+        The new assignments are named `<prefix><k>` (their own numbering, so the symbols of
+        everything recorded afterwards do not depend on whether Hessians were built), and
+        identical expressions share one symbol: the second sweep's partials of the primal
+        assignments are the first sweep's."""
+        saved = self.prefix, self.dedupe
+        self.prefix, self.dedupe = prefix, True
+        try:
+            g = self.vjp(outputs, weights, wrt)
+            _, jac = self.reverse_jacobian(g, wrt)
+        finally:
+            self.prefix, self.dedupe = saved
+        return {(r, c): v for (r, c), v in jac.items() if r >= c}
 
     # ---- helpers ---------------------------------------------------------------------------
     def _ancestors(self, targets):

@@ -160,6 +160,36 @@ void frontal_qdd_jac(const double* x, const double* u, const double* p, double* 
     qdd_u[frontal_qdd_u_cols[k] * 8 + frontal_qdd_u_rows[k]] = nz_u[k];
 }
 
+void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+  const double p_5 = p[5];
+  const double w_2 = w[2];
+  (void)x;
+  (void)u;
+  const double h15 = (1.0/(p_5));
+  const double h16 = -1/p_5;
+  const double h17 = h16*w_2;
+  const double h18 = h15*w_2;
+  H_nz[0] = -h18;
+  H_nz[1] = -h18;
+  H_nz[2] = -h17;
+  H_nz[3] = -h17;
+  H_nz[4] = h18;
+  H_nz[5] = h17;
+  H_nz[6] = h18;
+  H_nz[7] = h17;
+}
+
+void frontal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+  double nz[8];
+  frontal_qdd_hess_nz(x, u, p, w, nz);
+  std::memset(H, 0, sizeof(double) * 625);
+  for (int k = 0; k < frontal_qdd_hess_nnz; ++k) {
+    const int r = frontal_qdd_hess_rows[k], c = frontal_qdd_hess_cols[k];
+    H[c * 25 + r] = nz[k];
+    H[r * 25 + c] = nz[k];
+  }
+}
+
 void frontal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[8];
   frontal_qdd(x, u, p, qdd);

@@ -13,77 +13,97 @@ namespace {
 
 void trb_qdd_generic(const double* const* in, double* const* out) { trb_qdd(in[0], in[1], in[2], out[0]); }
 void trb_qdd_jac_generic(const double* const* in, double* const* out) { trb_qdd_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void trb_qdd_hess_generic(const double* const* in, double* const* out) { trb_qdd_hess(in[0], in[1], in[2], in[3], out[0]); }
 void trb_contact_kinematics_generic(const double* const* in, double* const* out) { trb_contact_kinematics(in[0], in[1], out[0]); }
 void trb_contact_kinematics_jac_generic(const double* const* in, double* const* out) { trb_contact_kinematics_jac(in[0], in[1], out[0], out[1]); }
+void trb_contact_kinematics_hess_generic(const double* const* in, double* const* out) { trb_contact_kinematics_hess(in[0], in[1], in[2], out[0]); }
 void trb_contact_acc_generic(const double* const* in, double* const* out) { trb_contact_acc(in[0], in[1], in[2], out[0]); }
 void trb_contact_acc_jac_generic(const double* const* in, double* const* out) { trb_contact_acc_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void trb_contact_acc_hess_generic(const double* const* in, double* const* out) { trb_contact_acc_hess(in[0], in[1], in[2], in[3], out[0]); }
 void trb_contact_force_local_generic(const double* const* in, double* const* out) { trb_contact_force_local(in[0], in[1], in[2], out[0]); }
 void trb_contact_force_local_jac_generic(const double* const* in, double* const* out) { trb_contact_force_local_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void trb_contact_force_local_hess_generic(const double* const* in, double* const* out) { trb_contact_force_local_hess(in[0], in[1], in[2], in[3], out[0]); }
 void trb_step_generic(const double* const* in, double* const* out) { trb_step(in[0], in[1], in[2], in[3][0], out[0]); }
 void trb_step_jac_generic(const double* const* in, double* const* out) { trb_step_jac(in[0], in[1], in[2], in[3][0], out[0], out[1], out[2]); }
 void trbo1d_qdd_generic(const double* const* in, double* const* out) { trbo1d_qdd(in[0], in[1], in[2], out[0]); }
 void trbo1d_qdd_jac_generic(const double* const* in, double* const* out) { trbo1d_qdd_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void trbo1d_qdd_hess_generic(const double* const* in, double* const* out) { trbo1d_qdd_hess(in[0], in[1], in[2], in[3], out[0]); }
 void trbo1d_contact_kinematics_generic(const double* const* in, double* const* out) { trbo1d_contact_kinematics(in[0], in[1], out[0]); }
 void trbo1d_contact_kinematics_jac_generic(const double* const* in, double* const* out) { trbo1d_contact_kinematics_jac(in[0], in[1], out[0], out[1]); }
+void trbo1d_contact_kinematics_hess_generic(const double* const* in, double* const* out) { trbo1d_contact_kinematics_hess(in[0], in[1], in[2], out[0]); }
 void trbo1d_contact_acc_generic(const double* const* in, double* const* out) { trbo1d_contact_acc(in[0], in[1], in[2], out[0]); }
 void trbo1d_contact_acc_jac_generic(const double* const* in, double* const* out) { trbo1d_contact_acc_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void trbo1d_contact_acc_hess_generic(const double* const* in, double* const* out) { trbo1d_contact_acc_hess(in[0], in[1], in[2], in[3], out[0]); }
 void trbo1d_contact_force_local_generic(const double* const* in, double* const* out) { trbo1d_contact_force_local(in[0], in[1], in[2], out[0]); }
 void trbo1d_contact_force_local_jac_generic(const double* const* in, double* const* out) { trbo1d_contact_force_local_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void trbo1d_contact_force_local_hess_generic(const double* const* in, double* const* out) { trbo1d_contact_force_local_hess(in[0], in[1], in[2], in[3], out[0]); }
 void trbo1d_step_generic(const double* const* in, double* const* out) { trbo1d_step(in[0], in[1], in[2], in[3][0], out[0]); }
 void trbo1d_step_jac_generic(const double* const* in, double* const* out) { trbo1d_step_jac(in[0], in[1], in[2], in[3][0], out[0], out[1], out[2]); }
 void sagittal_qdd_generic(const double* const* in, double* const* out) { sagittal_qdd(in[0], in[1], in[2], out[0]); }
 void sagittal_qdd_jac_generic(const double* const* in, double* const* out) { sagittal_qdd_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void sagittal_qdd_hess_generic(const double* const* in, double* const* out) { sagittal_qdd_hess(in[0], in[1], in[2], in[3], out[0]); }
 void sagittal_step_generic(const double* const* in, double* const* out) { sagittal_step(in[0], in[1], in[2], in[3][0], out[0]); }
 void sagittal_step_jac_generic(const double* const* in, double* const* out) { sagittal_step_jac(in[0], in[1], in[2], in[3][0], out[0], out[1], out[2]); }
 void frontal_qdd_generic(const double* const* in, double* const* out) { frontal_qdd(in[0], in[1], in[2], out[0]); }
 void frontal_qdd_jac_generic(const double* const* in, double* const* out) { frontal_qdd_jac(in[0], in[1], in[2], out[0], out[1], out[2]); }
+void frontal_qdd_hess_generic(const double* const* in, double* const* out) { frontal_qdd_hess(in[0], in[1], in[2], in[3], out[0]); }
 void frontal_step_generic(const double* const* in, double* const* out) { frontal_step(in[0], in[1], in[2], in[3][0], out[0]); }
 void frontal_step_jac_generic(const double* const* in, double* const* out) { frontal_step_jac(in[0], in[1], in[2], in[3][0], out[0], out[1], out[2]); }
 
 }  // namespace
 
 const GeneratedFunction kGeneratedFunctions[kNumGeneratedFunctions] = {
-    {"trb_qdd", 3, {28, 14, 34}, 1, {14}, -1, {-1}, &trb_qdd_generic},
-    {"trb_qdd_jac", 3, {28, 14, 34}, 3, {14, 392, 196}, 0, {0, 1}, &trb_qdd_jac_generic},
-    {"trb_contact_kinematics", 2, {28, 34}, 1, {38}, -1, {-1}, &trb_contact_kinematics_generic},
-    {"trb_contact_kinematics_jac", 2, {28, 34}, 2, {38, 1064}, 2, {0}, &trb_contact_kinematics_jac_generic},
-    {"trb_contact_acc", 3, {28, 14, 34}, 1, {6}, -1, {-1}, &trb_contact_acc_generic},
-    {"trb_contact_acc_jac", 3, {28, 14, 34}, 3, {6, 168, 84}, 4, {0, 1}, &trb_contact_acc_jac_generic},
-    {"trb_contact_force_local", 3, {28, 14, 34}, 1, {6}, -1, {-1}, &trb_contact_force_local_generic},
-    {"trb_contact_force_local_jac", 3, {28, 14, 34}, 3, {6, 168, 84}, 6, {0, 1}, &trb_contact_force_local_jac_generic},
-    {"trb_step", 4, {28, 14, 34, 1}, 1, {28}, -1, {-1}, &trb_step_generic},
-    {"trb_step_jac", 4, {28, 14, 34, 1}, 3, {28, 784, 392}, 8, {0, 1}, &trb_step_jac_generic},
-    {"trbo1d_qdd", 3, {30, 15, 34}, 1, {15}, -1, {-1}, &trbo1d_qdd_generic},
-    {"trbo1d_qdd_jac", 3, {30, 15, 34}, 3, {15, 450, 225}, 10, {0, 1}, &trbo1d_qdd_jac_generic},
-    {"trbo1d_contact_kinematics", 2, {30, 34}, 1, {38}, -1, {-1}, &trbo1d_contact_kinematics_generic},
-    {"trbo1d_contact_kinematics_jac", 2, {30, 34}, 2, {38, 1140}, 12, {0}, &trbo1d_contact_kinematics_jac_generic},
-    {"trbo1d_contact_acc", 3, {30, 15, 34}, 1, {6}, -1, {-1}, &trbo1d_contact_acc_generic},
-    {"trbo1d_contact_acc_jac", 3, {30, 15, 34}, 3, {6, 180, 90}, 14, {0, 1}, &trbo1d_contact_acc_jac_generic},
-    {"trbo1d_contact_force_local", 3, {30, 15, 34}, 1, {6}, -1, {-1}, &trbo1d_contact_force_local_generic},
-    {"trbo1d_contact_force_local_jac", 3, {30, 15, 34}, 3, {6, 180, 90}, 16, {0, 1}, &trbo1d_contact_force_local_jac_generic},
-    {"trbo1d_step", 4, {30, 15, 34, 1}, 1, {30}, -1, {-1}, &trbo1d_step_generic},
-    {"trbo1d_step_jac", 4, {30, 15, 34, 1}, 3, {30, 900, 450}, 18, {0, 1}, &trbo1d_step_jac_generic},
-    {"sagittal_qdd", 3, {14, 6, 34}, 1, {7}, -1, {-1}, &sagittal_qdd_generic},
-    {"sagittal_qdd_jac", 3, {14, 6, 34}, 3, {7, 98, 42}, 20, {0, 1}, &sagittal_qdd_jac_generic},
-    {"sagittal_step", 4, {14, 6, 34, 1}, 1, {14}, -1, {-1}, &sagittal_step_generic},
-    {"sagittal_step_jac", 4, {14, 6, 34, 1}, 3, {14, 196, 84}, 22, {0, 1}, &sagittal_step_jac_generic},
-    {"frontal_qdd", 3, {16, 9, 34}, 1, {8}, -1, {-1}, &frontal_qdd_generic},
-    {"frontal_qdd_jac", 3, {16, 9, 34}, 3, {8, 128, 72}, 24, {0, 1}, &frontal_qdd_jac_generic},
-    {"frontal_step", 4, {16, 9, 34, 1}, 1, {16}, -1, {-1}, &frontal_step_generic},
-    {"frontal_step_jac", 4, {16, 9, 34, 1}, 3, {16, 256, 144}, 26, {0, 1}, &frontal_step_jac_generic},
+    {"trb_qdd", 3, {28, 14, 34}, 1, {14}, -1, {-1}, 2, -1, &trb_qdd_generic},
+    {"trb_qdd_jac", 3, {28, 14, 34}, 3, {14, 392, 196}, 0, {0, 1}, 2, -1, &trb_qdd_jac_generic},
+    {"trb_qdd_hess", 4, {28, 14, 34, 14}, 1, {1764}, -1, {-1}, 2, 1, &trb_qdd_hess_generic},
+    {"trb_contact_kinematics", 2, {28, 34}, 1, {38}, -1, {-1}, 1, -1, &trb_contact_kinematics_generic},
+    {"trb_contact_kinematics_jac", 2, {28, 34}, 2, {38, 1064}, 3, {0}, 1, -1, &trb_contact_kinematics_jac_generic},
+    {"trb_contact_kinematics_hess", 3, {28, 34, 38}, 1, {784}, -1, {-1}, 1, 4, &trb_contact_kinematics_hess_generic},
+    {"trb_contact_acc", 3, {28, 14, 34}, 1, {6}, -1, {-1}, 2, -1, &trb_contact_acc_generic},
+    {"trb_contact_acc_jac", 3, {28, 14, 34}, 3, {6, 168, 84}, 6, {0, 1}, 2, -1, &trb_contact_acc_jac_generic},
+    {"trb_contact_acc_hess", 4, {28, 14, 34, 6}, 1, {1764}, -1, {-1}, 2, 7, &trb_contact_acc_hess_generic},
+    {"trb_contact_force_local", 3, {28, 14, 34}, 1, {6}, -1, {-1}, 2, -1, &trb_contact_force_local_generic},
+    {"trb_contact_force_local_jac", 3, {28, 14, 34}, 3, {6, 168, 84}, 9, {0, 1}, 2, -1, &trb_contact_force_local_jac_generic},
+    {"trb_contact_force_local_hess", 4, {28, 14, 34, 6}, 1, {1764}, -1, {-1}, 2, 10, &trb_contact_force_local_hess_generic},
+    {"trb_step", 4, {28, 14, 34, 1}, 1, {28}, -1, {-1}, 2, -1, &trb_step_generic},
+    {"trb_step_jac", 4, {28, 14, 34, 1}, 3, {28, 784, 392}, 12, {0, 1}, 2, -1, &trb_step_jac_generic},
+    {"trbo1d_qdd", 3, {30, 15, 34}, 1, {15}, -1, {-1}, 2, -1, &trbo1d_qdd_generic},
+    {"trbo1d_qdd_jac", 3, {30, 15, 34}, 3, {15, 450, 225}, 14, {0, 1}, 2, -1, &trbo1d_qdd_jac_generic},
+    {"trbo1d_qdd_hess", 4, {30, 15, 34, 15}, 1, {2025}, -1, {-1}, 2, 15, &trbo1d_qdd_hess_generic},
+    {"trbo1d_contact_kinematics", 2, {30, 34}, 1, {38}, -1, {-1}, 1, -1, &trbo1d_contact_kinematics_generic},
+    {"trbo1d_contact_kinematics_jac", 2, {30, 34}, 2, {38, 1140}, 17, {0}, 1, -1, &trbo1d_contact_kinematics_jac_generic},
+    {"trbo1d_contact_kinematics_hess", 3, {30, 34, 38}, 1, {900}, -1, {-1}, 1, 18, &trbo1d_contact_kinematics_hess_generic},
+    {"trbo1d_contact_acc", 3, {30, 15, 34}, 1, {6}, -1, {-1}, 2, -1, &trbo1d_contact_acc_generic},
+    {"trbo1d_contact_acc_jac", 3, {30, 15, 34}, 3, {6, 180, 90}, 20, {0, 1}, 2, -1, &trbo1d_contact_acc_jac_generic},
+    {"trbo1d_contact_acc_hess", 4, {30, 15, 34, 6}, 1, {2025}, -1, {-1}, 2, 21, &trbo1d_contact_acc_hess_generic},
+    {"trbo1d_contact_force_local", 3, {30, 15, 34}, 1, {6}, -1, {-1}, 2, -1, &trbo1d_contact_force_local_generic},
+    {"trbo1d_contact_force_local_jac", 3, {30, 15, 34}, 3, {6, 180, 90}, 23, {0, 1}, 2, -1, &trbo1d_contact_force_local_jac_generic},
+    {"trbo1d_contact_force_local_hess", 4, {30, 15, 34, 6}, 1, {2025}, -1, {-1}, 2, 24, &trbo1d_contact_force_local_hess_generic},
+    {"trbo1d_step", 4, {30, 15, 34, 1}, 1, {30}, -1, {-1}, 2, -1, &trbo1d_step_generic},
+    {"trbo1d_step_jac", 4, {30, 15, 34, 1}, 3, {30, 900, 450}, 26, {0, 1}, 2, -1, &trbo1d_step_jac_generic},
+    {"sagittal_qdd", 3, {14, 6, 34}, 1, {7}, -1, {-1}, 2, -1, &sagittal_qdd_generic},
+    {"sagittal_qdd_jac", 3, {14, 6, 34}, 3, {7, 98, 42}, 28, {0, 1}, 2, -1, &sagittal_qdd_jac_generic},
+    {"sagittal_qdd_hess", 4, {14, 6, 34, 7}, 1, {400}, -1, {-1}, 2, 29, &sagittal_qdd_hess_generic},
+    {"sagittal_step", 4, {14, 6, 34, 1}, 1, {14}, -1, {-1}, 2, -1, &sagittal_step_generic},
+    {"sagittal_step_jac", 4, {14, 6, 34, 1}, 3, {14, 196, 84}, 31, {0, 1}, 2, -1, &sagittal_step_jac_generic},
+    {"frontal_qdd", 3, {16, 9, 34}, 1, {8}, -1, {-1}, 2, -1, &frontal_qdd_generic},
+    {"frontal_qdd_jac", 3, {16, 9, 34}, 3, {8, 128, 72}, 33, {0, 1}, 2, -1, &frontal_qdd_jac_generic},
+    {"frontal_qdd_hess", 4, {16, 9, 34, 8}, 1, {625}, -1, {-1}, 2, 34, &frontal_qdd_hess_generic},
+    {"frontal_step", 4, {16, 9, 34, 1}, 1, {16}, -1, {-1}, 2, -1, &frontal_step_generic},
+    {"frontal_step_jac", 4, {16, 9, 34, 1}, 3, {16, 256, 144}, 36, {0, 1}, 2, -1, &frontal_step_jac_generic},
 };
 
 const char* const kGeneratedOpCounts =
-    "trb_qdd: 320 ops, with Jacobians 1976 ops (d/dx 63 nnz, d/du 50 nnz)\n"
-    "trb_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz)\n"
-    "trb_contact_acc: 586 ops, with Jacobians 3693 ops (d/dx 114 nnz, d/du 30 nnz)\n"
-    "trb_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz)\n"
-    "trbo1d_qdd: 336 ops, with Jacobians 2007 ops (d/dx 63 nnz, d/du 57 nnz)\n"
-    "trbo1d_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz)\n"
-    "trbo1d_contact_acc: 620 ops, with Jacobians 3814 ops (d/dx 114 nnz, d/du 54 nnz)\n"
-    "trbo1d_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz)\n"
-    "sagittal_qdd: 23 ops, with Jacobians 51 ops (d/dx 4 nnz, d/du 13 nnz)\n"
-    "frontal_qdd: 32 ops, with Jacobians 69 ops (d/dx 6 nnz, d/du 19 nnz)\n"
+    "trb_qdd: 320 ops, with Jacobians 1976 ops (d/dx 63 nnz, d/du 50 nnz), weighted Hessian 8631 ops (195 nnz in the lower triangle of 42x42)\n"
+    "trb_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz), weighted Hessian 6401 ops (87 nnz in the lower triangle of 28x28)\n"
+    "trb_contact_acc: 586 ops, with Jacobians 3693 ops (d/dx 114 nnz, d/du 30 nnz), weighted Hessian 20055 ops (303 nnz in the lower triangle of 42x42)\n"
+    "trb_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz), weighted Hessian 6657 ops (123 nnz in the lower triangle of 42x42)\n"
+    "trbo1d_qdd: 336 ops, with Jacobians 2007 ops (d/dx 63 nnz, d/du 57 nnz), weighted Hessian 8631 ops (195 nnz in the lower triangle of 45x45)\n"
+    "trbo1d_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz), weighted Hessian 6401 ops (87 nnz in the lower triangle of 30x30)\n"
+    "trbo1d_contact_acc: 620 ops, with Jacobians 3814 ops (d/dx 114 nnz, d/du 54 nnz), weighted Hessian 20055 ops (303 nnz in the lower triangle of 45x45)\n"
+    "trbo1d_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz), weighted Hessian 6657 ops (123 nnz in the lower triangle of 45x45)\n"
+    "sagittal_qdd: 23 ops, with Jacobians 51 ops (d/dx 4 nnz, d/du 13 nnz), weighted Hessian 5 ops (4 nnz in the lower triangle of 20x20)\n"
+    "frontal_qdd: 32 ops, with Jacobians 69 ops (d/dx 6 nnz, d/du 19 nnz), weighted Hessian 5 ops (8 nnz in the lower triangle of 25x25)\n"
     ;
 
 }  // namespace pedi::generated

@@ -124,6 +124,32 @@ void sagittal_qdd_jac(const double* x, const double* u, const double* p, double*
     qdd_u[sagittal_qdd_u_cols[k] * 7 + sagittal_qdd_u_rows[k]] = nz_u[k];
 }
 
+void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+  const double p_6 = p[6];
+  const double w_2 = w[2];
+  (void)x;
+  (void)u;
+  const double t21 = -1/p_6;
+  const double h8 = (1.0/(p_6));
+  const double h9 = h8*w_2;
+  const double h10 = t21*w_2;
+  H_nz[0] = -h10;
+  H_nz[1] = -h9;
+  H_nz[2] = h10;
+  H_nz[3] = h9;
+}
+
+void sagittal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+  double nz[4];
+  sagittal_qdd_hess_nz(x, u, p, w, nz);
+  std::memset(H, 0, sizeof(double) * 400);
+  for (int k = 0; k < sagittal_qdd_hess_nnz; ++k) {
+    const int r = sagittal_qdd_hess_rows[k], c = sagittal_qdd_hess_cols[k];
+    H[c * 20 + r] = nz[k];
+    H[r * 20 + c] = nz[k];
+  }
+}
+
 void sagittal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[7];
   sagittal_qdd(x, u, p, qdd);

@@ -22,7 +22,7 @@ int main() {
     for (int trial = 0; trial < 50; ++trial) {
       std::vector<Eigen::VectorXd> in;
       for (int k = 0; k < g.num_inputs; ++k) {
-        if ((step && k == 2) || (!step && k == g.num_inputs - 1))
+        if (k == g.param_input)
           in.emplace_back(Eigen::Map<const Eigen::VectorXd>(p.data(), kNumParams));
         else if (step && k == 3)
           in.emplace_back(Eigen::VectorXd::Constant(1, 0.02));

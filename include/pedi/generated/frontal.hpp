@@ -26,6 +26,15 @@ inline constexpr int frontal_qdd_u_cols[] = {0, 0, 0, 1, 1, 1, 2, 2, 2, 3, 3, 3,
 void frontal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u);
 /// frontal_qdd with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz);
+/// Sparsity of the lower triangle (row >= col) of frontal_qdd_hess (25x25, z = [x; u], column-major order): 8 non-zeros.
+inline constexpr int frontal_qdd_hess_dim = 25;
+inline constexpr int frontal_qdd_hess_nnz = 8;
+inline constexpr int frontal_qdd_hess_rows[] = {17, 19, 16, 18, 17, 16, 19, 18};
+inline constexpr int frontal_qdd_hess_cols[] = {0, 0, 1, 1, 3, 4, 5, 6};
+/// Weighted Hessian H = sum_i w_i d^2 qdd_i / dz^2, z = [x; u], w[8] (one weight per output of frontal_qdd) -> H[25x25], dense column-major, both triangles written. 5 scalar operations.
+void frontal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of frontal_qdd_hess only, in the order of frontal_qdd_hess_rows/_cols.
+void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Semi-implicit Euler step of frontal (paper eq. 16): qdot+ = qdot + dt*qdd(x,u),
 /// q+ = q + dt*qdot+. Sizes: x[16], u[9], p[kNumParams], dt [s] -> x_next[16].

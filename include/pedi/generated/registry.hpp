@@ -14,10 +14,13 @@ struct GeneratedFunction {
   int output_sizes[4];
   int primal;            ///< for a Jacobian function: index of its value function, else -1
   int jac_wrt[3];        ///< for a Jacobian function: input index of each Jacobian output
+  int param_input;       ///< index of p among the inputs
+  int hessian_of;        ///< for a weighted Hessian F_hess(inputs, p, w, H): index of
+                         ///< F_jac (H is d^2(w' F)/dz^2, z = its Jacobian inputs), else -1
   void (*eval)(const double* const* in, double* const* out);
 };
 
-inline constexpr int kNumGeneratedFunctions = 28;
+inline constexpr int kNumGeneratedFunctions = 38;
 extern const GeneratedFunction kGeneratedFunctions[kNumGeneratedFunctions];
 /// Summary of the emitted operation counts (also in docs/codegen.md).
 extern const char* const kGeneratedOpCounts;

@@ -26,6 +26,15 @@ inline constexpr int sagittal_qdd_u_cols[] = {0, 0, 0, 1, 1, 1, 2, 2, 3, 3, 3, 4
 void sagittal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u);
 /// sagittal_qdd with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz);
+/// Sparsity of the lower triangle (row >= col) of sagittal_qdd_hess (20x20, z = [x; u], column-major order): 4 non-zeros.
+inline constexpr int sagittal_qdd_hess_dim = 20;
+inline constexpr int sagittal_qdd_hess_nnz = 4;
+inline constexpr int sagittal_qdd_hess_rows[] = {15, 14, 15, 14};
+inline constexpr int sagittal_qdd_hess_cols[] = {0, 1, 3, 4};
+/// Weighted Hessian H = sum_i w_i d^2 qdd_i / dz^2, z = [x; u], w[7] (one weight per output of sagittal_qdd) -> H[20x20], dense column-major, both triangles written. 5 scalar operations.
+void sagittal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of sagittal_qdd_hess only, in the order of sagittal_qdd_hess_rows/_cols.
+void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Semi-implicit Euler step of sagittal (paper eq. 16): qdot+ = qdot + dt*qdd(x,u),
 /// q+ = q + dt*qdot+. Sizes: x[14], u[6], p[kNumParams], dt [s] -> x_next[14].

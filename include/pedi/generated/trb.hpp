@@ -26,6 +26,15 @@ inline constexpr int trb_qdd_u_cols[] = {0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 2, 
 void trb_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u);
 /// trb_qdd with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trb_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz);
+/// Sparsity of the lower triangle (row >= col) of trb_qdd_hess (42x42, z = [x; u], column-major order): 195 non-zeros.
+inline constexpr int trb_qdd_hess_dim = 42;
+inline constexpr int trb_qdd_hess_nnz = 195;
+inline constexpr int trb_qdd_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 29, 30, 31, 33, 34, 35, 36, 37, 38, 39, 40, 41, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 28, 30, 31, 32, 34, 35, 36, 37, 38, 39, 40, 41, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 28, 29, 31, 32, 33, 35, 36, 37, 38, 39, 40, 41, 3, 4, 5, 6, 7, 8, 10, 11, 12, 17, 18, 19, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 4, 5, 6, 7, 8, 10, 11, 12, 17, 18, 19, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 5, 6, 7, 8, 10, 11, 12, 28, 29, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 6, 7, 8, 29, 30, 31, 36, 37, 38, 7, 8, 28, 30, 31, 36, 37, 38, 8, 28, 29, 31, 36, 37, 38, 10, 11, 12, 33, 34, 35, 39, 40, 41, 11, 12, 32, 34, 35, 39, 40, 41, 12, 32, 33, 35, 39, 40, 41, 17, 18, 19, 18, 19, 19};
+inline constexpr int trb_qdd_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 17, 17, 17, 18, 18, 19};
+/// Weighted Hessian H = sum_i w_i d^2 qdd_i / dz^2, z = [x; u], w[14] (one weight per output of trb_qdd) -> H[42x42], dense column-major, both triangles written. 8631 scalar operations.
+void trb_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trb_qdd_hess only, in the order of trb_qdd_hess_rows/_cols.
+void trb_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Wheel contact kinematics, per wheel i = 0 (left), 1 (right), 19 values each:
 /// axis a_i (3), contact frame x (3), y (3), z (3) (eq. 4), contact point p_c (3),
@@ -40,6 +49,15 @@ inline constexpr int trb_contact_kinematics_x_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 
 void trb_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x);
 /// trb_contact_kinematics with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trb_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz);
+/// Sparsity of the lower triangle (row >= col) of trb_contact_kinematics_hess (28x28, z = [x], column-major order): 87 non-zeros.
+inline constexpr int trb_contact_kinematics_hess_dim = 28;
+inline constexpr int trb_contact_kinematics_hess_nnz = 87;
+inline constexpr int trb_contact_kinematics_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 23, 27, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 23, 27, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 23, 27, 3, 4, 5, 6, 7, 8, 10, 11, 12, 23, 27, 4, 5, 6, 7, 8, 10, 11, 12, 23, 27, 5, 6, 7, 8, 10, 11, 12, 23, 27, 6, 7, 8, 23, 7, 8, 23, 8, 23, 10, 11, 12, 27, 11, 12, 27, 12, 27};
+inline constexpr int trb_contact_kinematics_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 8, 8, 10, 10, 10, 10, 11, 11, 11, 12, 12};
+/// Weighted Hessian H = sum_i w_i d^2 out_i / dz^2, z = [x], w[38] (one weight per output of trb_contact_kinematics) -> H[28x28], dense column-major, both triangles written. 6401 scalar operations.
+void trb_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trb_contact_kinematics_hess only, in the order of trb_contact_kinematics_hess_rows/_cols.
+void trb_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz);
 
 /// Contact acceleration vdot_c = p_w_ddot - r_w phi_ddot x - r_w phi_dot xdot
 /// (eq. 18) of wheels 0 and 1 (3 each).
@@ -57,6 +75,15 @@ inline constexpr int trb_contact_acc_u_cols[] = {0, 1, 2, 3, 3, 3, 4, 5, 6, 7, 7
 void trb_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u);
 /// trb_contact_acc with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trb_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz);
+/// Sparsity of the lower triangle (row >= col) of trb_contact_acc_hess (42x42, z = [x; u], column-major order): 303 non-zeros.
+inline constexpr int trb_contact_acc_hess_dim = 42;
+inline constexpr int trb_contact_acc_hess_nnz = 303;
+inline constexpr int trb_contact_acc_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 31, 35, 36, 37, 38, 39, 40, 41, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 31, 35, 36, 37, 38, 39, 40, 41, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 31, 35, 36, 37, 38, 39, 40, 41, 3, 4, 5, 6, 7, 8, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 31, 35, 36, 37, 38, 39, 40, 41, 4, 5, 6, 7, 8, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 31, 35, 36, 37, 38, 39, 40, 41, 5, 6, 7, 8, 10, 11, 12, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 31, 35, 36, 37, 38, 39, 40, 41, 6, 7, 8, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 31, 36, 37, 38, 7, 8, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 31, 36, 37, 38, 8, 14, 15, 16, 17, 18, 19, 20, 21, 22, 23, 31, 36, 37, 38, 10, 11, 12, 14, 15, 16, 17, 18, 19, 24, 25, 26, 27, 35, 39, 40, 41, 11, 12, 14, 15, 16, 17, 18, 19, 24, 25, 26, 27, 35, 39, 40, 41, 12, 14, 15, 16, 17, 18, 19, 24, 25, 26, 27, 35, 39, 40, 41, 23, 27, 23, 27, 23, 27, 23, 27, 23, 27, 23, 27, 23, 23, 23, 27, 27, 27};
+inline constexpr int trb_contact_acc_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 14, 14, 15, 15, 16, 16, 17, 17, 18, 18, 19, 19, 20, 21, 22, 24, 25, 26};
+/// Weighted Hessian H = sum_i w_i d^2 acc_i / dz^2, z = [x; u], w[6] (one weight per output of trb_contact_acc) -> H[42x42], dense column-major, both triangles written. 20055 scalar operations.
+void trb_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trb_contact_acc_hess only, in the order of trb_contact_acc_hess_rows/_cols.
+void trb_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Contact forces in the contact frames, R_c,i^T lambda_i (3 each), for friction cones.
 /// Sizes: x[28], u[14], p[kNumParams] -> out[6]. 190 scalar operations.
@@ -73,6 +100,15 @@ inline constexpr int trb_contact_force_local_u_cols[] = {8, 8, 8, 9, 9, 9, 10, 1
 void trb_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u);
 /// trb_contact_force_local with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trb_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz);
+/// Sparsity of the lower triangle (row >= col) of trb_contact_force_local_hess (42x42, z = [x; u], column-major order): 123 non-zeros.
+inline constexpr int trb_contact_force_local_hess_dim = 42;
+inline constexpr int trb_contact_force_local_hess_nnz = 123;
+inline constexpr int trb_contact_force_local_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 36, 37, 38, 39, 40, 41, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 36, 37, 38, 39, 40, 41, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 36, 37, 38, 39, 40, 41, 3, 4, 5, 6, 7, 8, 10, 11, 12, 36, 37, 38, 39, 40, 41, 4, 5, 6, 7, 8, 10, 11, 12, 36, 37, 38, 39, 40, 41, 5, 6, 7, 8, 10, 11, 12, 36, 37, 38, 39, 40, 41, 6, 7, 8, 36, 37, 38, 7, 8, 36, 37, 38, 8, 36, 37, 38, 10, 11, 12, 39, 40, 41, 11, 12, 39, 40, 41, 12, 39, 40, 41};
+inline constexpr int trb_contact_force_local_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 8, 8, 8, 8, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 12, 12, 12, 12};
+/// Weighted Hessian H = sum_i w_i d^2 out_i / dz^2, z = [x; u], w[6] (one weight per output of trb_contact_force_local) -> H[42x42], dense column-major, both triangles written. 6657 scalar operations.
+void trb_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trb_contact_force_local_hess only, in the order of trb_contact_force_local_hess_rows/_cols.
+void trb_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Semi-implicit Euler step of trb (paper eq. 16): qdot+ = qdot + dt*qdd(x,u),
 /// q+ = q + dt*qdot+. Sizes: x[28], u[14], p[kNumParams], dt [s] -> x_next[28].

@@ -26,6 +26,15 @@ inline constexpr int trbo1d_qdd_u_cols[] = {0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 2, 2, 
 void trbo1d_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u);
 /// trbo1d_qdd with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trbo1d_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz);
+/// Sparsity of the lower triangle (row >= col) of trbo1d_qdd_hess (45x45, z = [x; u], column-major order): 195 non-zeros.
+inline constexpr int trbo1d_qdd_hess_dim = 45;
+inline constexpr int trbo1d_qdd_hess_nnz = 195;
+inline constexpr int trbo1d_qdd_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 31, 32, 33, 35, 36, 37, 38, 39, 40, 41, 42, 43, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 30, 32, 33, 34, 36, 37, 38, 39, 40, 41, 42, 43, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 30, 31, 33, 34, 35, 37, 38, 39, 40, 41, 42, 43, 3, 4, 5, 6, 7, 8, 10, 11, 12, 18, 19, 20, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 4, 5, 6, 7, 8, 10, 11, 12, 18, 19, 20, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 5, 6, 7, 8, 10, 11, 12, 30, 31, 32, 33, 34, 35, 36, 37, 38, 39, 40, 41, 42, 43, 6, 7, 8, 31, 32, 33, 38, 39, 40, 7, 8, 30, 32, 33, 38, 39, 40, 8, 30, 31, 33, 38, 39, 40, 10, 11, 12, 35, 36, 37, 41, 42, 43, 11, 12, 34, 36, 37, 41, 42, 43, 12, 34, 35, 37, 41, 42, 43, 18, 19, 20, 19, 20, 20};
+inline constexpr int trbo1d_qdd_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 18, 18, 18, 19, 19, 20};
+/// Weighted Hessian H = sum_i w_i d^2 qdd_i / dz^2, z = [x; u], w[15] (one weight per output of trbo1d_qdd) -> H[45x45], dense column-major, both triangles written. 8631 scalar operations.
+void trbo1d_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trbo1d_qdd_hess only, in the order of trbo1d_qdd_hess_rows/_cols.
+void trbo1d_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Wheel contact kinematics, per wheel i = 0 (left), 1 (right), 19 values each:
 /// axis a_i (3), contact frame x (3), y (3), z (3) (eq. 4), contact point p_c (3),
@@ -40,6 +49,15 @@ inline constexpr int trbo1d_contact_kinematics_x_cols[] = {0, 0, 0, 0, 0, 0, 0, 
 void trbo1d_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x);
 /// trbo1d_contact_kinematics with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trbo1d_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz);
+/// Sparsity of the lower triangle (row >= col) of trbo1d_contact_kinematics_hess (30x30, z = [x], column-major order): 87 non-zeros.
+inline constexpr int trbo1d_contact_kinematics_hess_dim = 30;
+inline constexpr int trbo1d_contact_kinematics_hess_nnz = 87;
+inline constexpr int trbo1d_contact_kinematics_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 24, 28, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 24, 28, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 24, 28, 3, 4, 5, 6, 7, 8, 10, 11, 12, 24, 28, 4, 5, 6, 7, 8, 10, 11, 12, 24, 28, 5, 6, 7, 8, 10, 11, 12, 24, 28, 6, 7, 8, 24, 7, 8, 24, 8, 24, 10, 11, 12, 28, 11, 12, 28, 12, 28};
+inline constexpr int trbo1d_contact_kinematics_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 7, 7, 7, 8, 8, 10, 10, 10, 10, 11, 11, 11, 12, 12};
+/// Weighted Hessian H = sum_i w_i d^2 out_i / dz^2, z = [x], w[38] (one weight per output of trbo1d_contact_kinematics) -> H[30x30], dense column-major, both triangles written. 6401 scalar operations.
+void trbo1d_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trbo1d_contact_kinematics_hess only, in the order of trbo1d_contact_kinematics_hess_rows/_cols.
+void trbo1d_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz);
 
 /// Contact acceleration vdot_c = p_w_ddot - r_w phi_ddot x - r_w phi_dot xdot
 /// (eq. 18) of wheels 0 and 1 (3 each).
@@ -59,6 +77,15 @@ inline constexpr int trbo1d_contact_acc_u_cols[] = {0, 1, 2, 3, 3, 3, 4, 5, 6, 7
 void trbo1d_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u);
 /// trbo1d_contact_acc with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trbo1d_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz);
+/// Sparsity of the lower triangle (row >= col) of trbo1d_contact_acc_hess (45x45, z = [x; u], column-major order): 303 non-zeros.
+inline constexpr int trbo1d_contact_acc_hess_dim = 45;
+inline constexpr int trbo1d_contact_acc_hess_nnz = 303;
+inline constexpr int trbo1d_contact_acc_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 33, 37, 38, 39, 40, 41, 42, 43, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 33, 37, 38, 39, 40, 41, 42, 43, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 33, 37, 38, 39, 40, 41, 42, 43, 3, 4, 5, 6, 7, 8, 10, 11, 12, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 33, 37, 38, 39, 40, 41, 42, 43, 4, 5, 6, 7, 8, 10, 11, 12, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 33, 37, 38, 39, 40, 41, 42, 43, 5, 6, 7, 8, 10, 11, 12, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 25, 26, 27, 28, 33, 37, 38, 39, 40, 41, 42, 43, 6, 7, 8, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 33, 38, 39, 40, 7, 8, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 33, 38, 39, 40, 8, 15, 16, 17, 18, 19, 20, 21, 22, 23, 24, 33, 38, 39, 40, 10, 11, 12, 15, 16, 17, 18, 19, 20, 25, 26, 27, 28, 37, 41, 42, 43, 11, 12, 15, 16, 17, 18, 19, 20, 25, 26, 27, 28, 37, 41, 42, 43, 12, 15, 16, 17, 18, 19, 20, 25, 26, 27, 28, 37, 41, 42, 43, 24, 28, 24, 28, 24, 28, 24, 28, 24, 28, 24, 28, 24, 24, 24, 28, 28, 28};
+inline constexpr int trbo1d_contact_acc_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 7, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 8, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 11, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 12, 15, 15, 16, 16, 17, 17, 18, 18, 19, 19, 20, 20, 21, 22, 23, 25, 26, 27};
+/// Weighted Hessian H = sum_i w_i d^2 acc_i / dz^2, z = [x; u], w[6] (one weight per output of trbo1d_contact_acc) -> H[45x45], dense column-major, both triangles written. 20055 scalar operations.
+void trbo1d_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trbo1d_contact_acc_hess only, in the order of trbo1d_contact_acc_hess_rows/_cols.
+void trbo1d_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Contact forces in the contact frames, R_c,i^T lambda_i (3 each), for friction cones.
 /// Sizes: x[30], u[15], p[kNumParams] -> out[6]. 190 scalar operations.
@@ -75,6 +102,15 @@ inline constexpr int trbo1d_contact_force_local_u_cols[] = {8, 8, 8, 9, 9, 9, 10
 void trbo1d_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u);
 /// trbo1d_contact_force_local with the Jacobians' non-zeros only, in the order of the sparsity arrays above.
 void trbo1d_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz);
+/// Sparsity of the lower triangle (row >= col) of trbo1d_contact_force_local_hess (45x45, z = [x; u], column-major order): 123 non-zeros.
+inline constexpr int trbo1d_contact_force_local_hess_dim = 45;
+inline constexpr int trbo1d_contact_force_local_hess_nnz = 123;
+inline constexpr int trbo1d_contact_force_local_hess_rows[] = {0, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 38, 39, 40, 41, 42, 43, 1, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 38, 39, 40, 41, 42, 43, 2, 3, 4, 5, 6, 7, 8, 10, 11, 12, 38, 39, 40, 41, 42, 43, 3, 4, 5, 6, 7, 8, 10, 11, 12, 38, 39, 40, 41, 42, 43, 4, 5, 6, 7, 8, 10, 11, 12, 38, 39, 40, 41, 42, 43, 5, 6, 7, 8, 10, 11, 12, 38, 39, 40, 41, 42, 43, 6, 7, 8, 38, 39, 40, 7, 8, 38, 39, 40, 8, 38, 39, 40, 10, 11, 12, 41, 42, 43, 11, 12, 41, 42, 43, 12, 41, 42, 43};
+inline constexpr int trbo1d_contact_force_local_hess_cols[] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 1, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 2, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 3, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 4, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 5, 6, 6, 6, 6, 6, 6, 7, 7, 7, 7, 7, 8, 8, 8, 8, 10, 10, 10, 10, 10, 10, 11, 11, 11, 11, 11, 12, 12, 12, 12};
+/// Weighted Hessian H = sum_i w_i d^2 out_i / dz^2, z = [x; u], w[6] (one weight per output of trbo1d_contact_force_local) -> H[45x45], dense column-major, both triangles written. 6657 scalar operations.
+void trbo1d_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H);
+/// The lower-triangle non-zeros of trbo1d_contact_force_local_hess only, in the order of trbo1d_contact_force_local_hess_rows/_cols.
+void trbo1d_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz);
 
 /// Semi-implicit Euler step of trbo1d (paper eq. 16): qdot+ = qdot + dt*qdd(x,u),
 /// q+ = q + dt*qdot+. Sizes: x[30], u[15], p[kNumParams], dt [s] -> x_next[30].
