@@ -12,6 +12,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <map>
 #include <memory>
@@ -62,20 +64,40 @@ struct Loop {
   }
 };
 
+// Per-call wall times of one benchmark run: the p99 goes into a counter (ms).
+struct CallTimes {
+  std::vector<double> ms;
+  CallTimes() { ms.reserve(1 << 16); }
+  void add(std::chrono::steady_clock::time_point a, std::chrono::steady_clock::time_point b) {
+    if (ms.size() < ms.capacity())
+      ms.push_back(std::chrono::duration<double, std::milli>(b - a).count());
+  }
+  double quantile(double q) {
+    if (ms.empty()) return 0.0;
+    const size_t i = std::min(ms.size() - 1, static_cast<size_t>(q * (ms.size() - 1) + 0.5));
+    std::nth_element(ms.begin(), ms.begin() + i, ms.end());
+    return ms[i];
+  }
+};
+
 void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N) {
   Loop L(inst, be, N);
+  CallTimes times;
   int fails = 0;
   for (auto _ : st) {
     st.PauseTiming();
     L.next();
     st.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
     const NmpcSolution& s = L.nmpc->solve(L.cur.x0, L.cur.ref, L.cur.schedule);
+    times.add(t0, std::chrono::steady_clock::now());
     L.iters += s.stats.iterations;
     ++L.solves;
     fails += s.status != NmpcStatus::Solved;
   }
   st.counters["iterations"] = L.iters / std::max(1, L.solves);
   st.counters["not_solved"] = fails;
+  st.counters["p99_ms"] = times.quantile(0.99);
 }
 
 void coldSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be) {
@@ -96,17 +118,21 @@ void rtiStep(benchmark::State& st, Instance inst) {
   Loop L(inst, ocp::SolverBackend::RiccatiIpm, 25);
   int fails = 0;
   double feedback_s = 0.0;
+  CallTimes times;
   for (auto _ : st) {
     st.PauseTiming();
     L.next();
     st.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
     const NmpcStatus p = L.nmpc->prepare(L.cur.ref, L.cur.schedule);
     const NmpcSolution& s = L.nmpc->feedback(L.cur.x0);
+    times.add(t0, std::chrono::steady_clock::now());
     feedback_s += s.stats.solve_time_s;
     ++L.solves;
     fails += p != NmpcStatus::Solved || s.status != NmpcStatus::RtiStep;
   }
   st.counters["feedback_us"] = 1e6 * feedback_s / std::max(1, L.solves);
+  st.counters["p99_ms"] = times.quantile(0.99);
   st.counters["not_rti"] = fails;
 }
 
@@ -157,6 +183,8 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       }
       auto it = r.counters.find("iterations");
       if (it != r.counters.end()) iters_[n] = it->second.value;
+      auto p99 = r.counters.find("p99_ms");
+      if (p99 != r.counters.end()) p99_[n] = p99->second.value;
     }
   }
   void Finalize() override {
@@ -174,13 +202,14 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       auto it = m.find(k);
       return it == m.end() ? 0.0 : it->second;
     };
-    std::printf("%-16s %10s %10s %10s %10s %9s %9s %11s\n", "instance", "cold", "warm", "rti",
-                "ipopt_warm", "ip/warm", "ip/rti", "it warm/ip");
+    std::printf("%-16s %8s %8s %8s %8s %8s %10s %8s %8s %11s\n", "instance", "cold", "warm",
+                "warm_p99", "rti", "rti_p99", "ipopt_warm", "ip/warm", "ip/rti", "it warm/ip");
     for (Instance i : kInstances) {
       const double c = get(key("cold", i, "riccati")), w = get(key("warm", i, "riccati")),
                    r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt"));
-      std::printf("%-16s %10.3f %10.3f %10.3f %10.3f %9.1f %9.1f %5.1f/%-5.1f\n", name(i), c, w, r,
-                  ip, ip / w, ip / r, iters_[key("warm", i, "riccati")],
+      std::printf("%-16s %8.3f %8.3f %8.3f %8.3f %8.3f %10.3f %8.1f %8.1f %5.1f/%-5.1f\n", name(i),
+                  c, w, p99_[key("warm", i, "riccati")], r, p99_[key("rti", i, "riccati")], ip,
+                  ip / w, ip / r, iters_[key("warm", i, "riccati")],
                   iters_[key("warm", i, "ipopt")]);
     }
     std::printf("horizon sweep (warm, stance_forward):\n");
@@ -191,7 +220,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                   1e3 * get(k) / N / std::max(1.0, iters_[k]));
     }
   }
-  std::map<std::string, double> real_, cpu_, iters_;
+  std::map<std::string, double> real_, cpu_, iters_, p99_;
 };
 
 }  // namespace

@@ -57,6 +57,16 @@ NmpcStageModel::NmpcStageModel(const TrbParams& params, const NmpcConfig& config
   fl_x_.setZero(6, nx_);
   fl_u_.setZero(6, nu_);
   kin_x_.setZero(2 * kKinBlock, nx_);
+  wq_.setZero(nq_);
+  wacc_.setZero(6);
+  wfl_.setZero(6);
+  wkin_.setZero(2 * kKinBlock);
+  hnz_.assign(
+      std::max({g::trb_qdd_hess_nnz, g::trb_contact_acc_hess_nnz,
+                g::trb_contact_force_local_hess_nnz, g::trb_contact_kinematics_hess_nnz,
+                g::trbo1d_qdd_hess_nnz, g::trbo1d_contact_acc_hess_nnz,
+                g::trbo1d_contact_force_local_hess_nnz, g::trbo1d_contact_kinematics_hess_nnz}),
+      0.0);
   qddPx_.resize(nq_, nx_);
   qddPu_.resize(nq_, nu_);
   accPx_.resize(6, nx_);
@@ -404,6 +414,160 @@ bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::C
     }
   }
   return true;
+}
+
+// Every constraint row is linear in (x, u) and in the outputs of the generated contact functions,
+// so its curvature is a weighted sum of the generated weighted Hessians.
+void NmpcStageModel::outputWeights(int k, const ocp::ConstVecRef& mu, const ocp::ConstVecRef& z,
+                                   bool& acc, bool& fl, bool& kin) {
+  wacc_.setZero();
+  wfl_.setZero();
+  wkin_.setZero();
+  acc = fl = kin = false;
+  for (int r = 0; r < nEq_[k]; ++r) {
+    const RowSpec& s = eqRow_[k][r];
+    const int i = s.wheel, a = s.comp;
+    switch (s.kind) {
+      case Row::RollingContact:
+        wacc_[3 * i + a] += mu[r];
+        acc = true;
+        break;
+      case Row::TouchdownVel:
+        wkin_[kKinBlock * i + kKinVc + a] += mu[r];
+        kin = true;
+        break;
+      case Row::TouchdownHeight:
+        wkin_[kKinBlock * i + kKinPc + 2] += mu[r];
+        kin = true;
+        break;
+      default:  // linear rows
+        break;
+    }
+  }
+  for (int r = 0; r < nIn_[k]; ++r) {
+    const RowSpec& s = inRow_[k][r];
+    const int i = s.wheel;
+    switch (s.kind) {
+      case Row::FrictionFace: {
+        const int t = s.comp < 2 ? 0 : 1;
+        const double sg = (s.comp % 2 == 0) ? 1.0 : -1.0;
+        wfl_[3 * i + t] += sg * z[r];
+        wfl_[3 * i + 2] -= s.value * z[r];
+        fl = true;
+        break;
+      }
+      case Row::NormalMax:
+        wfl_[3 * i + 2] += z[r];
+        fl = true;
+        break;
+      case Row::Clearance:
+        wkin_[kKinBlock * i + kKinPc + 2] -= z[r];
+        kin = true;
+        break;
+      default:  // linear rows
+        break;
+    }
+  }
+}
+
+namespace {
+// Adds the lower-triangle non-zeros (row >= col, z = [x; u]) of a generated weighted Hessian
+// into the blocks, mirroring within Hxx and Huu.
+void scatterHessian(const double* nz, int nnz, const int* rows, const int* cols, int nx,
+                    ocp::MatRef& Hxx, ocp::MatRef& Hxu, ocp::MatRef& Huu) {
+  for (int t = 0; t < nnz; ++t) {
+    const int r = rows[t], c = cols[t];
+    const double v = nz[t];
+    if (r < nx) {
+      Hxx(r, c) += v;
+      if (r != c) Hxx(c, r) += v;
+    } else if (c < nx) {
+      Hxu(c, r - nx) += v;
+    } else {
+      Huu(r - nx, c - nx) += v;
+      if (r != c) Huu(c - nx, r - nx) += v;
+    }
+  }
+}
+}  // namespace
+
+bool NmpcStageModel::constraintHessian(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
+                                       const ocp::ConstVecRef& lam_next, const ocp::ConstVecRef& mu,
+                                       const ocp::ConstVecRef& z, ocp::MatRef Hxx, ocp::MatRef Hxu,
+                                       ocp::MatRef Huu) {
+  if (mu.size() != nEq_[k] || z.size() != nIn_[k]) return false;
+  const double* p = p_[k].data();
+  const bool has_u = k < N_;
+  double* nz = hnz_.data();
+#define PEDI_HESS(fn, ...)                                                                         \
+  do {                                                                                             \
+    if (trbo_) {                                                                                   \
+      g::trbo1d_##fn##_hess_nz(__VA_ARGS__, nz);                                                   \
+      scatterHessian(nz, g::trbo1d_##fn##_hess_nnz, g::trbo1d_##fn##_hess_rows,                    \
+                     g::trbo1d_##fn##_hess_cols, nx_, Hxx, Hxu, Huu);                              \
+    } else {                                                                                       \
+      g::trb_##fn##_hess_nz(__VA_ARGS__, nz);                                                      \
+      scatterHessian(nz, g::trb_##fn##_hess_nnz, g::trb_##fn##_hess_rows, g::trb_##fn##_hess_cols, \
+                     nx_, Hxx, Hxu, Huu);                                                          \
+    }                                                                                              \
+  } while (0)
+  if (has_u) {
+    if (lam_next.size() != nx_) return false;
+    // lam' F with q+ = q + dt (v + dt qdd), v+ = v + dt qdd: only qdd is curved
+    const double dt = cfg_.dt;
+    for (int i = 0; i < nq_; ++i) wq_[i] = dt * dt * lam_next[i] + dt * lam_next[nq_ + i];
+    PEDI_HESS(qdd, x.data(), u.data(), p, wq_.data());
+  }
+  bool acc, fl, kin;
+  outputWeights(k, mu, z, acc, fl, kin);
+  if (has_u && acc) PEDI_HESS(contact_acc, x.data(), u.data(), p, wacc_.data());
+  if (has_u && fl) PEDI_HESS(contact_force_local, x.data(), u.data(), p, wfl_.data());
+  if (kin) PEDI_HESS(contact_kinematics, x.data(), p, wkin_.data());
+#undef PEDI_HESS
+  return true;
+}
+
+// A structural superset: d2 y_i can only be non-zero where both variables are in the support of
+// row i of the Jacobian (the patterns already held for the constraint Jacobians).
+void NmpcStageModel::constraintHessianSparsity(int k, Eigen::Ref<ocp::BoolMatrix> Hxx,
+                                               Eigen::Ref<ocp::BoolMatrix> Hxu,
+                                               Eigen::Ref<ocp::BoolMatrix> Huu) const {
+  Hxx.setConstant(false);
+  Hxu.setConstant(false);
+  Huu.setConstant(false);
+  const bool has_u = k < N_;
+  auto addRow = [&](const Pattern& Px, const Pattern* Pu, int r) {
+    for (int a = 0; a < nx_; ++a) {
+      if (!Px(r, a)) continue;
+      for (int b = 0; b < nx_; ++b) Hxx(a, b) = Hxx(a, b) || Px(r, b);
+      if (has_u && Pu)
+        for (int b = 0; b < nu_; ++b) Hxu(a, b) = Hxu(a, b) || (*Pu)(r, b);
+    }
+    if (has_u && Pu)
+      for (int a = 0; a < nu_; ++a) {
+        if (!(*Pu)(r, a)) continue;
+        for (int b = 0; b < nu_; ++b) Huu(a, b) = Huu(a, b) || (*Pu)(r, b);
+      }
+  };
+  if (has_u)
+    for (int r = 0; r < nq_; ++r) addRow(qddPx_, &qddPu_, r);
+  for (int r = 0; r < nEq_[k]; ++r) {
+    const RowSpec& s = eqRow_[k][r];
+    const int i = s.wheel, a = s.comp;
+    if (s.kind == Row::RollingContact) addRow(accPx_, &accPu_, 3 * i + a);
+    if (s.kind == Row::TouchdownVel) addRow(kinPx_, nullptr, kKinBlock * i + kKinVc + a);
+    if (s.kind == Row::TouchdownHeight) addRow(kinPx_, nullptr, kKinBlock * i + kKinPc + 2);
+  }
+  for (int r = 0; r < nIn_[k]; ++r) {
+    const RowSpec& s = inRow_[k][r];
+    const int i = s.wheel;
+    if (s.kind == Row::FrictionFace) {
+      addRow(flPx_, &flPu_, 3 * i + (s.comp < 2 ? 0 : 1));
+      addRow(flPx_, &flPu_, 3 * i + 2);
+    }
+    if (s.kind == Row::NormalMax) addRow(flPx_, &flPu_, 3 * i + 2);
+    if (s.kind == Row::Clearance) addRow(kinPx_, nullptr, kKinBlock * i + kKinPc + 2);
+  }
 }
 
 void NmpcStageModel::rowSparsity(const RowSpec& s, Eigen::Ref<ocp::BoolMatrix> Px,

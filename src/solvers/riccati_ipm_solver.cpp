@@ -71,7 +71,6 @@ struct RiccatiIpmSolver::Impl {
     VectorXd h;              // condensed gradient
     VectorXd b;              // dynamics defect
     VectorXd sig, coef, rg;  // per inequality row
-    MatrixXd Gs;             // sqrt(sig) G (ng_max x nv)
     VectorXd tx;             // nx scratch
     MatrixXd PBA;            // nx x nv
     MatrixXd Lp;             // Cholesky factor of P_{k+1}
@@ -97,6 +96,8 @@ struct RiccatiIpmSolver::Impl {
     // per inequality row: its slack and multiplier are re-initialised as in a cold start at the
     // next initialisation (set by shift() where the row has no counterpart in stage k+1)
     std::vector<char> cold;
+    std::vector<int> gnz;  // non-zero columns of one inequality row (condense)
+    bool hcost_diagonal = false;
     // structural non-zeros of [B A] (column-compressed) when sparse products pay off
     bool sparse_ba = false;
     std::vector<int> ba_colptr, ba_row;
@@ -163,6 +164,7 @@ struct RiccatiIpmSolver::Impl {
       w.bsgn.assign(2 * w.nv, 0.0);
       w.bval.assign(2 * w.nv, 0.0);
       w.cold.assign(w.ni_max, 0);
+      w.gnz.assign(w.nv, 0);
       w.Hcost = MatrixXd::Zero(w.nv, w.nv);
       w.wref = VectorXd::Zero(w.nv);
       w.lin = VectorXd::Zero(w.nv);
@@ -174,7 +176,6 @@ struct RiccatiIpmSolver::Impl {
       w.sig = VectorXd::Zero(w.ni_max);
       w.coef = VectorXd::Zero(w.ni_max);
       w.rg = VectorXd::Zero(w.ni_max);
-      w.Gs = MatrixXd::Zero(w.ng_max, w.nv);
       w.tx = VectorXd::Zero(nx);
       w.PBA = MatrixXd::Zero(nx, w.nv);
       w.Lp = MatrixXd::Zero(nx, nx);
@@ -269,6 +270,13 @@ struct RiccatiIpmSolver::Impl {
       w.wref.tail(nx) = c.x_ref;
       w.lin.head(w.nu) = c.r;
       w.lin.tail(nx) = c.q;
+      w.hcost_diagonal = true;
+      for (int j = 0; j < w.nv && w.hcost_diagonal; ++j)
+        for (int i = 0; i < w.nv; ++i)
+          if (i != j && w.Hcost(i, j) != 0.0) {
+            w.hcost_diagonal = false;
+            break;
+          }
     }
     return true;
   }
@@ -306,17 +314,16 @@ struct RiccatiIpmSolver::Impl {
       }
       w.dwr.head(w.nu) = v.u - w.wref.head(w.nu);
       w.dwr.tail(nx) = v.x - w.wref.tail(nx);
-      if (jac) {
-        e.gradf.noalias() = w.Hcost * w.dwr;
-        e.cost = 0.5 * w.dwr.dot(e.gradf);
-        e.gradf += w.lin;
-      } else {
-        w.ctmp.noalias() = w.Hcost * w.dwr;  // (a product inside dot() would allocate)
-        e.cost = 0.5 * w.dwr.dot(w.ctmp);
-      }
+      VectorXd& hd = jac ? e.gradf : w.ctmp;
+      if (w.hcost_diagonal)
+        hd = w.Hcost.diagonal().cwiseProduct(w.dwr);
+      else
+        hd.noalias() = w.Hcost * w.dwr;
+      e.cost = 0.5 * w.dwr.dot(hd);
+      if (jac) e.gradf += w.lin;
       e.cost += w.lin.head(w.nu).dot(v.u) + w.lin.tail(nx).dot(v.x);
-      if (jac &&
-          !(e.BA.allFinite() && e.C.topRows(w.nc).allFinite() && e.G.topRows(w.ng).allFinite()))
+      // (a sum is non-finite iff an entry is, barring overflow, which errs on the safe side)
+      if (jac && !std::isfinite(e.BA.sum() + e.C.topRows(w.nc).sum() + e.G.topRows(w.ng).sum()))
         return false;
     }
     return true;
@@ -432,12 +439,22 @@ struct RiccatiIpmSolver::Impl {
         w.rg[i] = ineqValue(v, e, k, i) + si;
         w.coef[i] = mu_ / si + w.sig[i] * w.rg[i];
       }
-      if (w.ng > 0) {
-        w.Gs.topRows(w.ng) = w.sig.head(w.ng).cwiseSqrt().asDiagonal() * e.G.topRows(w.ng);
-        // lower triangle only (the recursion reads the lower triangle of H)
-        w.H.selfadjointView<Eigen::Lower>().rankUpdate(w.Gs.topRows(w.ng).transpose());
-        w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
+      // H += G' Sigma G (lower triangle; the recursion reads only that) over the non-zeros of
+      // each row: constraint rows touch a few variables (friction faces ~12 of 42), so this is
+      // ~10x fewer multiply-adds than the dense rank update.
+      int* nzi = w.gnz.data();
+      for (int i = 0; i < w.ng; ++i) {
+        int n = 0;
+        for (int j = 0; j < w.nv; ++j)
+          if (e.G(i, j) != 0.0) nzi[n++] = j;
+        const double sg = w.sig[i];
+        for (int a = 0; a < n; ++a) {
+          const int ja = nzi[a];
+          const double ga = sg * e.G(i, ja);
+          for (int b = a; b < n; ++b) w.H(nzi[b], ja) += ga * e.G(i, nzi[b]);
+        }
       }
+      if (w.ng > 0) w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
       for (int j = 0; j < w.nb; ++j) {
         const int idx = w.bidx[j];
         w.H(idx, idx) += w.sig[w.ng + j];

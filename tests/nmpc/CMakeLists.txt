@@ -2,3 +2,4 @@
 # issue's instances, DARE terminal weight, statuses/fallbacks, warm start, RTI, no allocation.
 pedi_add_gtest(test_nmpc_vs_ipopt SOURCES test_nmpc_vs_ipopt.cpp)
 pedi_add_gtest(test_nmpc_robustness SOURCES test_nmpc_robustness.cpp LIBS pedi_test_alloc)
+pedi_add_gtest(test_nmpc_hessian SOURCES test_nmpc_hessian.cpp)

@@ -266,3 +266,37 @@ TEST(NmpcDare, ResidualAndStabilisingAtStance) {
     EXPECT_LE((xn - t.x_nominal).lpNorm<Eigen::Infinity>(), 1e-9);
   }
 }
+
+// The exact Lagrangian Hessian (default) and Gauss-Newton reach the same optimum; the exact one
+// converges quadratically, so it needs fewer iterations, cold and along a warm-started episode.
+TEST(NmpcHessian, ExactAndGaussNewtonSameOptimumExactFewerIterations) {
+  for (Instance inst : {Instance::StanceForward, Instance::LateralStep, Instance::TrboPush}) {
+    NmpcConfig c = baseConfig(inst);
+    c.tol = 1e-8;
+    c.max_iterations = 200;
+    Nmpc exact(TrbParams::tron1(), c);
+    c.riccati.exact_hessian = false;
+    Nmpc gn(TrbParams::tron1(), c);
+    InstanceSetup s;
+    fill(inst, exact, s);
+    int it_exact = 0, it_gn = 0;
+    for (int step = 0; step < 4; ++step) {
+      const NmpcSolution& a = exact.solve(s.x0, s.ref, s.schedule);
+      const NmpcSolution& b = gn.solve(s.x0, s.ref, s.schedule);
+      ASSERT_EQ(a.status, NmpcStatus::Solved) << name(inst) << " step " << step;
+      ASSERT_EQ(b.status, NmpcStatus::Solved) << name(inst) << " step " << step;
+      EXPECT_LE(relativeDifference(a.x, a.u, b.x, b.u), 1e-5) << name(inst);
+      it_exact += a.stats.iterations;
+      it_gn += b.stats.iterations;
+      // next MPC step: measured state = predicted x_1 plus a push, shifted reference/schedule
+      s.x0 = a.x[1];
+      s.x0[trb::kVel + trb::kTorsoPos] += 0.01;
+      for (size_t k = 0; k + 1 < s.ref.x.size(); ++k) s.ref.x[k] = s.ref.x[k + 1];
+      for (size_t k = 0; k + 1 < s.ref.u.size(); ++k) s.ref.u[k] = s.ref.u[k + 1];
+      s.schedule.shift();
+    }
+    std::printf("%s: iterations over 4 MPC steps: exact Hessian %d, Gauss-Newton %d\n", name(inst),
+                it_exact, it_gn);
+    EXPECT_LT(it_exact, it_gn) << name(inst);
+  }
+}

@@ -55,6 +55,16 @@ class NmpcStageModel final : public ocp::StageModel {
   int numInequalities(int k) const override { return nIn_[k]; }
   bool inequalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u, ocp::VecRef g,
                     ocp::MatRef Gx, ocp::MatRef Gu, bool jac) override;
+  /// Exact curvature from the generated weighted Hessians (qdd through the semi-implicit step,
+  /// contact acceleration, contact forces in the contact frame, contact kinematics).
+  bool hasConstraintHessian() const override { return true; }
+  bool constraintHessian(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
+                         const ocp::ConstVecRef& lam_next, const ocp::ConstVecRef& mu,
+                         const ocp::ConstVecRef& z, ocp::MatRef Hxx, ocp::MatRef Hxu,
+                         ocp::MatRef Huu) override;
+  void constraintHessianSparsity(int k, Eigen::Ref<ocp::BoolMatrix> Hxx,
+                                 Eigen::Ref<ocp::BoolMatrix> Hxu,
+                                 Eigen::Ref<ocp::BoolMatrix> Huu) const override;
   void constraintSparsity(int k, Eigen::Ref<ocp::BoolMatrix> Cx, Eigen::Ref<ocp::BoolMatrix> Cu,
                           Eigen::Ref<ocp::BoolMatrix> Gx,
                           Eigen::Ref<ocp::BoolMatrix> Gu) const override;
@@ -93,6 +103,12 @@ class NmpcStageModel final : public ocp::StageModel {
   Eigen::MatrixXd acc_x_, acc_u_, fl_x_, fl_u_, kin_x_;
   // structural patterns of the generated functions
   Pattern qddPx_, qddPu_, accPx_, accPu_, flPx_, flPu_, kinPx_;
+  // constraint-Hessian scratch: output weights and generated non-zeros
+  Eigen::VectorXd wq_, wacc_, wfl_, wkin_;
+  std::vector<double> hnz_;
+  /// Output weights of stage k's rows (the rows are linear in these generated outputs).
+  void outputWeights(int k, const ocp::ConstVecRef& mu, const ocp::ConstVecRef& z, bool& acc,
+                     bool& fl, bool& kin);
 };
 
 }  // namespace pedi

@@ -1,0 +1,126 @@
+// The NMPC stage model's exact constraint curvature (StageModel::constraintHessian) against a
+// central finite difference of the Lagrangian gradient assembled from its own Jacobians, on
+// every row kind the instances produce (rolling, swing, touchdown, clearance, friction
+// faces, TRBO stick/slip), and its declared sparsity pattern covers every non-zero.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <random>
+
+#include "nmpc/nmpc_instances.hpp"
+
+using namespace pedi;
+using namespace pedi::nmpc_test;
+
+namespace {
+
+struct Multipliers {
+  Eigen::VectorXd lam, mu, z;
+};
+
+// grad_[x;u] (lam' F_k + mu' c_k + z' g_k) from the model's Jacobians.
+Eigen::VectorXd lagrangianGradient(ocp::StageModel& m, int k, int N, const Eigen::VectorXd& x,
+                                   const Eigen::VectorXd& u, const Multipliers& y) {
+  const int nx = m.nx(), nu = k < N ? m.nu() : 0;
+  Eigen::VectorXd g = Eigen::VectorXd::Zero(nx + nu);
+  if (k < N) {
+    Eigen::VectorXd f(nx);
+    Eigen::MatrixXd A(nx, nx), B(nx, nu);
+    m.dynamics(k, x, u, f, A, B, true);
+    g.head(nx) += A.transpose() * y.lam;
+    g.tail(nu) += B.transpose() * y.lam;
+  }
+  const int nc = m.numEqualities(k), ng = m.numInequalities(k);
+  Eigen::VectorXd c(nc), gi(ng);
+  Eigen::MatrixXd Cx(nc, nx), Cu(nc, nu), Gx(ng, nx), Gu(ng, nu);
+  if (nc > 0) {
+    m.equalities(k, x, u, c, Cx, Cu, true);
+    g.head(nx) += Cx.transpose() * y.mu;
+    g.tail(nu) += Cu.transpose() * y.mu;
+  }
+  if (ng > 0) {
+    m.inequalities(k, x, u, gi, Gx, Gu, true);
+    g.head(nx) += Gx.transpose() * y.z;
+    g.tail(nu) += Gu.transpose() * y.z;
+  }
+  return g;
+}
+
+void checkInstance(Instance inst) {
+  NmpcConfig c = baseConfig(inst);
+  Nmpc nmpc(TrbParams::tron1(), c);
+  InstanceSetup s;
+  fill(inst, nmpc, s);
+  const NmpcSolution& sol = nmpc.solve(s.x0, s.ref, s.schedule);  // loads the schedule
+  ocp::StageModel& m = nmpc.problem().model();
+  ASSERT_TRUE(m.hasConstraintHessian());
+  const int N = nmpc.horizon(), nx = m.nx();
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double worst = 0.0;
+  int checked = 0;
+  for (int k = 0; k <= N; ++k) {
+    const int nu = k < N ? m.nu() : 0, nv = nx + nu;
+    const int nc = m.numEqualities(k), ng = m.numInequalities(k);
+    for (int trial = 0; trial < 4; ++trial) {
+      Eigen::VectorXd x = sol.x[k], u = k < N ? sol.u[k] : Eigen::VectorXd(0);
+      for (int i = 0; i < nx; ++i) x[i] += 0.05 * U(rng);
+      for (int i = 0; i < nu; ++i) u[i] += 5.0 * U(rng);
+      Multipliers y;
+      y.lam = k < N
+                  ? Eigen::VectorXd(10.0 * Eigen::VectorXd::NullaryExpr(nx, [&] { return U(rng); }))
+                  : Eigen::VectorXd(0);
+      y.mu = Eigen::VectorXd::NullaryExpr(nc, [&] { return 3.0 * U(rng); });
+      y.z = Eigen::VectorXd::NullaryExpr(ng, [&] { return 1.0 + U(rng); });
+      // exact, accumulated onto a non-zero start (the contract is +=)
+      Eigen::MatrixXd Hxx = Eigen::MatrixXd::Ones(nx, nx), Hxu = Eigen::MatrixXd::Ones(nx, nu),
+                      Huu = Eigen::MatrixXd::Ones(nu, nu);
+      ASSERT_TRUE(m.constraintHessian(k, x, u, y.lam, y.mu, y.z, Hxx, Hxu, Huu));
+      Eigen::MatrixXd H(nv, nv);
+      H.topLeftCorner(nx, nx) = Hxx.array() - 1.0;
+      H.topRightCorner(nx, nu) = Hxu.array() - 1.0;
+      H.bottomLeftCorner(nu, nx) = (Hxu.array() - 1.0).matrix().transpose();
+      H.bottomRightCorner(nu, nu) = Huu.array() - 1.0;
+      ASSERT_TRUE(H.allFinite());
+      // central differences of the gradient
+      Eigen::MatrixXd Hfd(nv, nv);
+      for (int j = 0; j < nv; ++j) {
+        Eigen::VectorXd xp = x, xm = x, up = u, um = u;
+        double& vp = j < nx ? xp[j] : up[j - nx];
+        double& vm = j < nx ? xm[j] : um[j - nx];
+        const double h = 1e-5 * std::max(1.0, std::abs(vp));
+        vp += h;
+        vm -= h;
+        Hfd.col(j) =
+            (lagrangianGradient(m, k, N, xp, up, y) - lagrangianGradient(m, k, N, xm, um, y)) /
+            (2.0 * h);
+      }
+      const double scale = std::max(1.0, Hfd.lpNorm<Eigen::Infinity>());
+      const double err = (H - Hfd).lpNorm<Eigen::Infinity>() / scale;
+      worst = std::max(worst, err);
+      EXPECT_LE(err, 1e-6) << name(inst) << " stage " << k;
+      EXPECT_LE((Hxx - Hxx.transpose()).lpNorm<Eigen::Infinity>(), 1e-12);
+      EXPECT_LE((Huu - Huu.transpose()).lpNorm<Eigen::Infinity>(), 1e-12);
+      // declared pattern covers every non-zero
+      ocp::BoolMatrix Pxx(nx, nx), Pxu(nx, nu), Puu(nu, nu);
+      m.constraintHessianSparsity(k, Pxx, Pxu, Puu);
+      for (int j = 0; j < nx; ++j)
+        for (int i = 0; i < nx; ++i)
+          if (!Pxx(i, j)) EXPECT_EQ(H(i, j), 0.0) << "xx " << i << "," << j << " stage " << k;
+      for (int j = 0; j < nu; ++j) {
+        for (int i = 0; i < nx; ++i)
+          if (!Pxu(i, j)) EXPECT_EQ(H(i, nx + j), 0.0) << "xu " << i << "," << j;
+        for (int i = 0; i < nu; ++i)
+          if (!Puu(i, j)) EXPECT_EQ(H(nx + i, nx + j), 0.0) << "uu " << i << "," << j;
+      }
+      ++checked;
+    }
+  }
+  std::printf("%s: %d stage points, worst relative error %.2e\n", name(inst), checked, worst);
+}
+
+}  // namespace
+
+TEST(NmpcHessian, StanceForwardMatchesFiniteDifferences) { checkInstance(Instance::StanceForward); }
+TEST(NmpcHessian, LateralStepMatchesFiniteDifferences) { checkInstance(Instance::LateralStep); }
+TEST(NmpcHessian, TrboPushMatchesFiniteDifferences) { checkInstance(Instance::TrboPush); }
