@@ -83,7 +83,7 @@ struct RiccatiIpmSolver::Impl {
     double inconsistency = 0.0;
     std::vector<int> pidx;  // permuted position -> original index in [u; x; 1]
     MatrixXd Wt;            // (nv+1) x nu: u1 = Wt' [u2; x; 1] (first rho columns)
-    MatrixXd Zt;            // (nv+1) x nu scratch
+    MatrixXd Zt;            // (nv+1) x nu: Z' (first rho columns)
     MatrixXd Hp1t;          // (nv+1) x nu: permuted rows [0, rho) of Ha, transposed
     MatrixXd Hr;            // reduced (nv+1)^2, lower triangle
     MatrixXd Kt;            // (nx+1) x nu: u2 = Kt' [x; 1] (first nz columns)
