@@ -173,19 +173,19 @@ def _emit_hessian(spec, outs, wrt_syms, in_syms, sig_in):
     t = spec.tape
     nout, nz = len(outs), len(wrt_syms)
     w_syms = t.input("w", nout)
-    low = spec.tape.weighted_hessian(outs, w_syms, wrt_syms)
-    ents = sorted(((c, r, v) for (r, c), v in low.items()))  # column-major
+    low = t.weighted_hessian(outs, w_syms, wrt_syms)
+    ents = sorted(((c, r, v) for (r, c), v in low.items()), key=lambda e: e[:2])  # column-major
     vals = [v for _, _, v in ents]
     # values are symbols, numbers or c*symbol (Tape.let leaves those to the compiler)
-    stmts = t.schedule(sorted(set().union(*(sp.sympify(v).free_symbols for v in vals)),
-                              key=lambda z: z.name))
+    val_syms = set().union(*(sp.sympify(v).free_symbols for v in vals))
+    stmts = t.schedule(sorted(val_syms, key=lambda z: z.name))
     ops = count_ops(stmts)
     name, z = spec.name, "; ".join(spec.jac_wrt)
     rows = ", ".join(str(r) for _, r, _ in ents) or "0"
     cols = ", ".join(str(c) for c, _, _ in ents) or "0"
     sig = f"{sig_in}, const double* w"
-    decl = [f"/// Sparsity of the lower triangle (row >= col) of {name}_hess ({nz}x{nz}, z = [{z}], "
-            f"column-major order): {len(ents)} non-zeros.",
+    decl = [f"/// Sparsity of the lower triangle (row >= col) of {name}_hess ({nz}x{nz}, "
+            f"z = [{z}], column-major order): {len(ents)} non-zeros.",
             f"inline constexpr int {name}_hess_dim = {nz};",
             f"inline constexpr int {name}_hess_nnz = {len(ents)};",
             f"inline constexpr int {name}_hess_rows[] = {{{rows}}};",
@@ -197,9 +197,10 @@ def _emit_hessian(spec, outs, wrt_syms, in_syms, sig_in):
             f"/// The lower-triangle non-zeros of {name}_hess only, in the order of "
             f"{name}_hess_rows/_cols.",
             f"void {name}_hess_nz({sig}, double* H_nz);"]
-    body = _reads(stmts, vals, in_syms + [("w", w_syms)])
-    read = {line.split(" = ")[1].split("[")[0] for line in body}
-    body += [f"  (void){n};" for n, _ in in_syms + [("w", w_syms)] if n not in read]
+    args = in_syms + [("w", w_syms)]
+    used = val_syms.union(*(e.free_symbols for _, e in stmts))
+    body = _reads(stmts, vals, args)
+    body += [f"  (void){n};" for n, syms in args if not used.intersection(syms)]  # constant H
     body += _body(stmts) + [f"  H_nz[{k}] = {ccode(v)};" for k, (_, _, v) in enumerate(ents)]
     defs = [f"void {name}_hess_nz({sig}, double* H_nz) {{"] + body + ["}", ""]
     in_args = ", ".join(n for n, _ in spec.inputs) + ", p, w"

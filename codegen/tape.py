@@ -10,9 +10,9 @@ symbols, and derivatives are propagated by the chain rule over the assignments:
 * `reverse_jacobian` (reverse mode) gives d(outputs)/d(inputs) as new assignments. Reverse mode
   is the right one here: the 14 accelerations depend on up to 23 of the 42 inputs, while each
   intermediate feeds only a few outputs (the torso's 3x3 chains collapse into one 3x3 product).
-* `weighted_hessian` (reverse over reverse): `vjp` gives g = J' w as new assignments (one
-  reverse sweep seeded with weight symbols), and `reverse_jacobian(g, wrt)` then gives
-  H = dg/dz = sum_i w_i d^2 y_i / dz^2; only the lower triangle is kept.
+* `weighted_hessian` (edge pushing: one reverse sweep with first- and symmetric second-order
+  adjoints, seeded with weight symbols w) gives the lower triangle of
+  H = sum_i w_i d^2 y_i / dz^2 as new assignments.
 
 Structural zeros never appear, so the Jacobians' and Hessians' sparsity patterns fall out exactly.
 """
@@ -118,50 +118,108 @@ class Tape:
                         jac[(o, wrt_index[a])] = v
         return outs, jac
 
-    def vjp(self, outputs, weights, wrt):
-        """Vector-Jacobian product g = J' w as tape symbols: g[j] = sum_o weights[o] d outputs[o]
-        / d wrt[j] (0 where structurally zero). One reverse sweep with scalar adjoints seeded by
-        `weights` (symbols or expressions that are never differentiated, e.g. an input group).
-        """
-        outs = [self.let(o) for o in outputs]
-        wrt_index = {s: j for j, s in enumerate(wrt)}
-        contrib = {}  # symbol -> [terms of its adjoint]
-        for s, w in zip(outs, weights):
-            if s.is_Symbol and w != 0:
-                contrib.setdefault(s, []).append(w)
-        needed = self._ancestors(outs)
-        for s, e in reversed(self.stmts):
-            if s not in needed or s not in contrib:
-                continue
-            adj = self.let(sp.Add(*contrib.pop(s)))
-            if adj == 0:
-                continue
-            for a in sorted(e.free_symbols, key=lambda z: z.name):
-                if a not in self.defs and a not in wrt_index:
-                    continue  # parameter, weight or non-differentiated input
-                da = self.let(sp.diff(e, a))
-                if da == 0:
-                    continue
-                contrib.setdefault(a, []).append(da * adj if da != 1 else adj)
-        return [self.let(sp.Add(*contrib[s])) if s in contrib else sp.Integer(0) for s in wrt]
-
     def weighted_hessian(self, outputs, weights, wrt, prefix="h"):
-        """Lower triangle of H = sum_o weights[o] d^2 outputs[o] / d wrt^2 as {(r, c): value} with
-        r >= c, exact and sparse: reverse over the reverse sweep of `vjp` (H = d(J' w)/d wrt).
-        Only the lower triangle is kept (the schedule then drops the upper one's statements).
+        """Lower triangle of H = sum_o weights[o] d^2 outputs[o] / d wrt^2 as {(r, c): value}
+        with r >= c, exact and sparse. `weights` are symbols never differentiated (an input group).
+
+        Edge pushing (Gower & Mello 2012): one reverse sweep carries the first-order adjoints
+        abar (seeded with `weights`) and a symmetric second-order adjoint W over pairs of
+        symbols. At the assignment s = e(a_1..a_k), read in reverse order:
+          pushing:  W(s, p) moves to W(a_j, p) times de/da_j (twice that when a_j = p), and
+                    W(s, s) to W(a_j, a_l) times de/da_j de/da_l;
+          creating: W(a_j, a_l) += abar_s d^2e/da_j da_l;
+          adjoint:  abar_{a_j} += abar_s de/da_j.
+        What is left on pairs of `wrt` symbols is H. W is stored as one triangle, so no entry of
+        H is formed twice (reverse over reverse forms both H(r, c) and H(c, r)), and structural
+        zeros never appear.
 
         The new assignments are named `<prefix><k>` (their own numbering, so the symbols of
         everything recorded afterwards do not depend on whether Hessians were built), and
-        identical expressions share one symbol: the second sweep's partials of the primal
-        assignments are the first sweep's."""
+        identical expressions share one symbol (the partials of one assignment are formed once).
+        """
         saved = self.prefix, self.dedupe
         self.prefix, self.dedupe = prefix, True
         try:
-            g = self.vjp(outputs, weights, wrt)
-            _, jac = self.reverse_jacobian(g, wrt)
+            return self._edge_pushing(outputs, weights, wrt)
         finally:
             self.prefix, self.dedupe = saved
-        return {(r, c): v for (r, c), v in jac.items() if r >= c}
+
+    def _edge_pushing(self, outputs, weights, wrt):
+        outs = [self.let(o) for o in outputs]
+        wrt_index = {s: j for j, s in enumerate(wrt)}
+        order = {s: k for k, (s, _) in enumerate(self.stmts)}  # W keys: later symbol first
+        order.update({s: -1 - j for j, s in enumerate(wrt)})
+        active = set(wrt)  # symbols that depend on `wrt`; everything else is a constant here
+        for s, e in self.stmts:
+            if not e.free_symbols.isdisjoint(active):
+                active.add(s)
+        by_order = lambda z: order[z]  # noqa: E731
+
+        adj = {}  # symbol -> [terms of its first-order adjoint]
+        for s, w in zip(outs, weights):
+            if s in active and w != 0:
+                adj.setdefault(s, []).append(w)
+        W = {}  # (a, b), order[a] >= order[b] -> [terms]
+        partners = {}  # symbol -> symbols it shares a W entry with
+
+        def add(a, b, term):
+            k = (a, b) if order[a] >= order[b] else (b, a)
+            if k not in W:
+                W[k] = []
+                partners.setdefault(a, set()).add(b)
+                partners.setdefault(b, set()).add(a)
+            W[k].append(term)
+
+        needed = self._ancestors(outs)
+        for s, e in reversed(self.stmts):
+            if s not in needed or s not in active:
+                continue
+            mine = sorted(partners.pop(s, ()), key=by_order)
+            if s not in adj and not mine:
+                continue
+            args = sorted((a for a in e.free_symbols if a in active), key=by_order)
+            d = {}
+            for a in args:
+                da = self.let(sp.diff(e, a))
+                if da != 0:
+                    d[a] = da
+            # pushing
+            Ws = {}
+            for q in mine:
+                k = (s, q) if order[s] >= order[q] else (q, s)
+                Ws[q] = self.let(sp.Add(*W.pop(k)))
+                if q != s:
+                    partners[q].discard(s)
+            wss = Ws.pop(s, 0)
+            for q, wq in Ws.items():
+                if wq != 0:
+                    for a, da in d.items():
+                        add(a, q, (2 if a == q else 1) * da * wq)
+            if wss != 0:
+                da = list(d.items())
+                for j, (a, fa) in enumerate(da):
+                    for b, fb in da[j:]:
+                        add(a, b, fa * fb * wss)
+            # creating, then the first-order adjoint
+            if s in adj:
+                ab = self.let(sp.Add(*adj.pop(s)))
+                if ab != 0:
+                    for j, a in enumerate(args):
+                        ea = sp.diff(e, a)
+                        for b in args[j:]:
+                            eab = sp.diff(ea, b)
+                            if eab != 0:
+                                add(a, b, self.let(eab) * ab)
+                    for a, da in d.items():
+                        adj.setdefault(a, []).append(da * ab if da != 1 else ab)
+        hess = {}
+        for (a, b), terms in W.items():
+            if a in wrt_index and b in wrt_index:
+                v = self.let(sp.Add(*terms))
+                if v != 0:
+                    r, c = wrt_index[a], wrt_index[b]
+                    hess[(max(r, c), min(r, c))] = v
+        return hess
 
     # ---- helpers ---------------------------------------------------------------------------
     def _ancestors(self, targets):

@@ -165,18 +165,18 @@ void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, cons
   const double w_2 = w[2];
   (void)x;
   (void)u;
-  const double h15 = (1.0/(p_5));
-  const double h16 = -1/p_5;
-  const double h17 = h16*w_2;
-  const double h18 = h15*w_2;
-  H_nz[0] = -h18;
-  H_nz[1] = -h18;
-  H_nz[2] = -h17;
-  H_nz[3] = -h17;
-  H_nz[4] = h18;
-  H_nz[5] = h17;
-  H_nz[6] = h18;
-  H_nz[7] = h17;
+  const double h0 = (1.0/(p_5));
+  const double h1 = -1/p_5;
+  const double h2 = h1*w_2;
+  const double h4 = h0*w_2;
+  H_nz[0] = -h4;
+  H_nz[1] = -h4;
+  H_nz[2] = -h2;
+  H_nz[3] = -h2;
+  H_nz[4] = h4;
+  H_nz[5] = h2;
+  H_nz[6] = h4;
+  H_nz[7] = h2;
 }
 
 void frontal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {

@@ -94,14 +94,14 @@ const GeneratedFunction kGeneratedFunctions[kNumGeneratedFunctions] = {
 };
 
 const char* const kGeneratedOpCounts =
-    "trb_qdd: 320 ops, with Jacobians 1976 ops (d/dx 63 nnz, d/du 50 nnz), weighted Hessian 8631 ops (195 nnz in the lower triangle of 42x42)\n"
-    "trb_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz), weighted Hessian 6401 ops (87 nnz in the lower triangle of 28x28)\n"
-    "trb_contact_acc: 586 ops, with Jacobians 3693 ops (d/dx 114 nnz, d/du 30 nnz), weighted Hessian 20055 ops (303 nnz in the lower triangle of 42x42)\n"
-    "trb_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz), weighted Hessian 6657 ops (123 nnz in the lower triangle of 42x42)\n"
-    "trbo1d_qdd: 336 ops, with Jacobians 2007 ops (d/dx 63 nnz, d/du 57 nnz), weighted Hessian 8631 ops (195 nnz in the lower triangle of 45x45)\n"
-    "trbo1d_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz), weighted Hessian 6401 ops (87 nnz in the lower triangle of 30x30)\n"
-    "trbo1d_contact_acc: 620 ops, with Jacobians 3814 ops (d/dx 114 nnz, d/du 54 nnz), weighted Hessian 20055 ops (303 nnz in the lower triangle of 45x45)\n"
-    "trbo1d_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz), weighted Hessian 6657 ops (123 nnz in the lower triangle of 45x45)\n"
+    "trb_qdd: 320 ops, with Jacobians 1976 ops (d/dx 63 nnz, d/du 50 nnz), weighted Hessian 7235 ops (195 nnz in the lower triangle of 42x42)\n"
+    "trb_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz), weighted Hessian 3834 ops (87 nnz in the lower triangle of 28x28)\n"
+    "trb_contact_acc: 586 ops, with Jacobians 3693 ops (d/dx 114 nnz, d/du 30 nnz), weighted Hessian 19758 ops (303 nnz in the lower triangle of 42x42)\n"
+    "trb_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz), weighted Hessian 4282 ops (123 nnz in the lower triangle of 42x42)\n"
+    "trbo1d_qdd: 336 ops, with Jacobians 2007 ops (d/dx 63 nnz, d/du 57 nnz), weighted Hessian 7235 ops (195 nnz in the lower triangle of 45x45)\n"
+    "trbo1d_contact_kinematics: 192 ops, with Jacobians 4581 ops (d/dx 354 nnz), weighted Hessian 3834 ops (87 nnz in the lower triangle of 30x30)\n"
+    "trbo1d_contact_acc: 620 ops, with Jacobians 3814 ops (d/dx 114 nnz, d/du 54 nnz), weighted Hessian 19758 ops (303 nnz in the lower triangle of 45x45)\n"
+    "trbo1d_contact_force_local: 190 ops, with Jacobians 1075 ops (d/dx 54 nnz, d/du 18 nnz), weighted Hessian 4282 ops (123 nnz in the lower triangle of 45x45)\n"
     "sagittal_qdd: 23 ops, with Jacobians 51 ops (d/dx 4 nnz, d/du 13 nnz), weighted Hessian 5 ops (4 nnz in the lower triangle of 20x20)\n"
     "frontal_qdd: 32 ops, with Jacobians 69 ops (d/dx 6 nnz, d/du 19 nnz), weighted Hessian 5 ops (8 nnz in the lower triangle of 25x25)\n"
     ;

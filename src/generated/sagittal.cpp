@@ -130,13 +130,13 @@ void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, con
   (void)x;
   (void)u;
   const double t21 = -1/p_6;
-  const double h8 = (1.0/(p_6));
-  const double h9 = h8*w_2;
-  const double h10 = t21*w_2;
-  H_nz[0] = -h10;
-  H_nz[1] = -h9;
-  H_nz[2] = h10;
-  H_nz[3] = h9;
+  const double h0 = (1.0/(p_6));
+  const double h1 = h0*w_2;
+  const double h3 = t21*w_2;
+  H_nz[0] = -h3;
+  H_nz[1] = -h1;
+  H_nz[2] = h3;
+  H_nz[3] = h1;
 }
 
 void sagittal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {

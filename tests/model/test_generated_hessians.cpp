@@ -47,28 +47,34 @@ struct SparseHessian {
   void (*nz)(const double* const* in, double* out);  ///< in = {inputs..., p, w}
 };
 
-#define PEDI_HESS_XU(F)                                                     \
-  SparseHessian {                                                           \
-    #F "_hess", F##_hess_dim, F##_hess_nnz, F##_hess_rows, F##_hess_cols,   \
-        [](const double* const* in, double* out) {                          \
-          F##_hess_nz(in[0], in[1], in[2], in[3], out);                     \
-        }                                                                   \
-  }
-#define PEDI_HESS_X(F)                                                                      \
-  SparseHessian {                                                                           \
-    #F "_hess", F##_hess_dim, F##_hess_nnz, F##_hess_rows, F##_hess_cols,                   \
-        [](const double* const* in, double* out) { F##_hess_nz(in[0], in[1], in[2], out); } \
-  }
+template <auto Nz>
+void callXU(const double* const* in, double* out) {
+  Nz(in[0], in[1], in[2], in[3], out);  // x, u, p, w
+}
+template <auto Nz>
+void callX(const double* const* in, double* out) {
+  Nz(in[0], in[1], in[2], out);  // x, p, w
+}
+// clang-format off
+#define PEDI_HESS(F, CALL) \
+  SparseHessian{#F "_hess", F##_hess_dim, F##_hess_nnz, F##_hess_rows, F##_hess_cols, \
+                &CALL<&F##_hess_nz>}
+// clang-format on
 
 const std::vector<SparseHessian>& sparseHessians() {
-  static const std::vector<SparseHessian> all = {
-      PEDI_HESS_XU(trb_qdd),           PEDI_HESS_X(trb_contact_kinematics),
-      PEDI_HESS_XU(trb_contact_acc),   PEDI_HESS_XU(trb_contact_force_local),
-      PEDI_HESS_XU(trbo1d_qdd),        PEDI_HESS_X(trbo1d_contact_kinematics),
-      PEDI_HESS_XU(trbo1d_contact_acc), PEDI_HESS_XU(trbo1d_contact_force_local),
-      PEDI_HESS_XU(sagittal_qdd),      PEDI_HESS_XU(frontal_qdd)};
+  static const std::vector<SparseHessian> all = {PEDI_HESS(trb_qdd, callXU),
+                                                 PEDI_HESS(trb_contact_kinematics, callX),
+                                                 PEDI_HESS(trb_contact_acc, callXU),
+                                                 PEDI_HESS(trb_contact_force_local, callXU),
+                                                 PEDI_HESS(trbo1d_qdd, callXU),
+                                                 PEDI_HESS(trbo1d_contact_kinematics, callX),
+                                                 PEDI_HESS(trbo1d_contact_acc, callXU),
+                                                 PEDI_HESS(trbo1d_contact_force_local, callXU),
+                                                 PEDI_HESS(sagittal_qdd, callXU),
+                                                 PEDI_HESS(frontal_qdd, callXU)};
   return all;
 }
+#undef PEDI_HESS
 
 const SparseHessian* findSparse(const std::string& name) {
   for (const auto& s : sparseHessians())
@@ -150,7 +156,8 @@ class GeneratedHessian : public ::testing::TestWithParam<int> {
     int off = 0;
     for (int k = 1; k < jf_->num_outputs; ++k) {
       const int n = jf_->input_sizes[jf_->jac_wrt[k - 1]];
-      g.segment(off, n) = Eigen::Map<const Eigen::MatrixXd>(outs[k].data(), nout_, n).transpose() * w;
+      g.segment(off, n) =
+          Eigen::Map<const Eigen::MatrixXd>(outs[k].data(), nout_, n).transpose() * w;
       off += n;
     }
     return g;
@@ -209,7 +216,8 @@ TEST_P(GeneratedHessian, IsExactlySymmetricAndLinearInTheWeights) {
     Point pt = sample(s);
     const Eigen::MatrixXd H = hessian(pt);
     for (int j = 0; j < dim_; ++j)
-      for (int i = 0; i < j; ++i) ASSERT_EQ(H(i, j), H(j, i)) << name_ << " (" << i << "," << j << ")";
+      for (int i = 0; i < j; ++i)
+        ASSERT_EQ(H(i, j), H(j, i)) << name_ << " (" << i << "," << j << ")";
     // Sum of the per-output Hessians (unit weights) reproduces the weighted one.
     const Eigen::VectorXd w = pt.in.back();
     Eigen::MatrixXd sum = Eigen::MatrixXd::Zero(dim_, dim_);
@@ -290,8 +298,8 @@ TEST(GeneratedRegistry, ListsAWeightedHessianForEveryFunctionWithAJacobian) {
     if (f.hessian_of < 0) continue;
     ++hess;
     const GeneratedFunction& jf = kGeneratedFunctions[f.hessian_of];
-    EXPECT_EQ(std::string(f.name), std::string(jf.name).substr(0, std::string(jf.name).size() - 4) +
-                                       "_hess");
+    EXPECT_EQ(std::string(f.name),
+              std::string(jf.name).substr(0, std::string(jf.name).size() - 4) + "_hess");
     EXPECT_EQ(f.num_inputs, jf.num_inputs + 1) << f.name;
     EXPECT_EQ(f.param_input, jf.param_input) << f.name;
     EXPECT_NE(findSparse(f.name), nullptr) << f.name;

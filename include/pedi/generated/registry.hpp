@@ -15,8 +15,8 @@ struct GeneratedFunction {
   int primal;            ///< for a Jacobian function: index of its value function, else -1
   int jac_wrt[3];        ///< for a Jacobian function: input index of each Jacobian output
   int param_input;       ///< index of p among the inputs
-  int hessian_of;        ///< for a weighted Hessian F_hess(inputs, p, w, H): index of
-                         ///< F_jac (H is d^2(w' F)/dz^2, z = its Jacobian inputs), else -1
+  int hessian_of;        ///< for a weighted Hessian F_hess(inputs, p, w, H): index
+                         ///< of F_jac (H = d^2(w'F)/dz^2, z: its wrt inputs), else -1
   void (*eval)(const double* const* in, double* const* out);
 };
 
