@@ -11,7 +11,9 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 template <class D>
 bool finite(const Eigen::DenseBase<D>& m) {
-  return m.allFinite();
+  // one vectorised pass: a sum is finite iff every entry is (overflow of huge finite entries
+  // is reported as non-finite, the safe side)
+  return std::isfinite(m.sum());
 }
 template <class D>
 bool noNan(const Eigen::DenseBase<D>& m) {

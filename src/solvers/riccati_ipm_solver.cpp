@@ -32,6 +32,28 @@ inline void axpy(int n, double a, const double* __restrict x, double* __restrict
   for (int i = 0; i < n; ++i) y[i] += a * x[i];
 }
 
+// y[0, n) += sum_{t < m} a[t] x[t][0, n), four terms per pass over y: y is loaded and stored
+// once per four terms, which is what makes these short column updates arithmetic-bound.
+inline void multiAxpy(int n, int m, const double* a, const double* const* x, double* __restrict y) {
+  int t = 0;
+  for (; t + 4 <= m; t += 4) {
+    const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
+    const double* __restrict x0 = x[t];
+    const double* __restrict x1 = x[t + 1];
+    const double* __restrict x2 = x[t + 2];
+    const double* __restrict x3 = x[t + 3];
+    for (int i = 0; i < n; ++i) y[i] += (a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i]);
+  }
+  if (t + 2 <= m) {
+    const double a0 = a[t], a1 = a[t + 1];
+    const double* __restrict x0 = x[t];
+    const double* __restrict x1 = x[t + 1];
+    for (int i = 0; i < n; ++i) y[i] += a0 * x0[i] + a1 * x1[i];
+    t += 2;
+  }
+  if (t < m) axpy(n, a[t], x[t], y);
+}
+
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -96,7 +118,9 @@ struct RiccatiIpmSolver::Impl {
     // per inequality row: its slack and multiplier are re-initialised as in a cold start at the
     // next initialisation (set by shift() where the row has no counterpart in stage k+1)
     std::vector<char> cold;
-    std::vector<int> gnz;  // non-zero columns of one inequality row (condense)
+    std::vector<int> gnz;             // non-zero columns of one inequality row (condense)
+    std::vector<double> mcoef;        // multiAxpy coefficients (scratch)
+    std::vector<const double*> mptr;  // multiAxpy sources (scratch)
     bool hcost_diagonal = false;
     // structural non-zeros of [B A] (column-compressed) when sparse products pay off
     bool sparse_ba = false;
@@ -165,6 +189,8 @@ struct RiccatiIpmSolver::Impl {
       w.bval.assign(2 * w.nv, 0.0);
       w.cold.assign(w.ni_max, 0);
       w.gnz.assign(w.nv, 0);
+      w.mcoef.assign(std::max(w.nv, 2 * w.nu) + 1, 0.0);
+      w.mptr.assign(std::max(w.nv, 2 * w.nu) + 1, nullptr);
       w.Hcost = MatrixXd::Zero(w.nv, w.nv);
       w.wref = VectorXd::Zero(w.nv);
       w.lin = VectorXd::Zero(w.nv);
@@ -270,13 +296,8 @@ struct RiccatiIpmSolver::Impl {
       w.wref.tail(nx) = c.x_ref;
       w.lin.head(w.nu) = c.r;
       w.lin.tail(nx) = c.q;
-      w.hcost_diagonal = true;
-      for (int j = 0; j < w.nv && w.hcost_diagonal; ++j)
-        for (int i = 0; i < w.nv; ++i)
-          if (i != j && w.Hcost(i, j) != 0.0) {
-            w.hcost_diagonal = false;
-            break;
-          }
+      // diagonal iff the off-diagonal entries have no magnitude (one vectorised pass)
+      w.hcost_diagonal = w.Hcost.cwiseAbs().sum() == w.Hcost.diagonal().cwiseAbs().sum();
     }
     return true;
   }
@@ -544,16 +565,26 @@ struct RiccatiIpmSolver::Impl {
         // BA' P BA and BA'(P b + p) over the structural non-zeros of BA (contiguous axpys)
         const int* cp = w.ba_colptr.data();
         const int* ri = w.ba_row.data();
+        double* ca = w.mcoef.data();
+        const double** pa = w.mptr.data();
         for (int j = 0; j < nv; ++j) {
           double* col = &w.PBA(0, j);
           std::fill(col, col + nx, 0.0);
-          for (int t = cp[j]; t < cp[j + 1]; ++t) axpy(nx, e.BA(ri[t], j), &wn.P(0, ri[t]), col);
+          const int m = cp[j + 1] - cp[j];
+          for (int t = 0; t < m; ++t) {
+            ca[t] = e.BA(ri[cp[j] + t], j);
+            pa[t] = &wn.P(0, ri[cp[j] + t]);
+          }
+          multiAxpy(nx, m, ca, pa, col);
         }
         w.PBAt = w.PBA.transpose();
         for (int j = 0; j < nv; ++j) {
-          double* col = &w.Ha(j, j);
-          for (int t = cp[j]; t < cp[j + 1]; ++t)
-            axpy(nv - j, e.BA(ri[t], j), &w.PBAt(j, ri[t]), col);
+          const int m = cp[j + 1] - cp[j];
+          for (int t = 0; t < m; ++t) {
+            ca[t] = e.BA(ri[cp[j] + t], j);
+            pa[t] = &w.PBAt(j, ri[cp[j] + t]);
+          }
+          multiAxpy(nv - j, m, ca, pa, &w.Ha(j, j));
         }
         w.tx = wn.p;
         w.tx.noalias() += wn.P * w.b;
@@ -656,24 +687,28 @@ struct RiccatiIpmSolver::Impl {
         // Hp1t = (rows [0, rho) of Hp)', W' by back substitution on U11 = E[0:rho, 0:rho]
         for (int t = 0; t < rho; ++t)
           for (int i = 0; i < na; ++i) w.Hp1t(i, t) = ha(pidx[i], pidx[t]);
+        double* ca = w.mcoef.data();
+        const double** pa = w.mptr.data();
         for (int t = rho - 1; t >= 0; --t) {
           double* wt = &w.Wt(0, t);
           for (int i = 0; i < n2; ++i) wt[i] = -w.E(t, rho + i);
-          for (int r = t + 1; r < rho; ++r) axpy(n2, -w.E(t, r), &w.Wt(0, r), wt);
+          for (int r = t + 1; r < rho; ++r) ca[r - t - 1] = -w.E(t, r), pa[r - t - 1] = &w.Wt(0, r);
+          multiAxpy(n2, rho - t - 1, ca, pa, wt);
           const double inv = 1.0 / w.E(t, t);
           for (int i = 0; i < n2; ++i) wt[i] *= inv;
         }
         for (int t = 0; t < rho; ++t) {
           double* zt = &w.Zt(0, t);
           std::copy_n(&w.Hp1t(rho, t), n2, zt);
-          for (int r = 0; r < rho; ++r) axpy(n2, 0.5 * w.Hp1t(r, t), &w.Wt(0, r), zt);
+          for (int r = 0; r < rho; ++r) ca[r] = 0.5 * w.Hp1t(r, t), pa[r] = &w.Wt(0, r);
+          multiAxpy(n2, rho, ca, pa, zt);
         }
         for (int j = 0; j < n2; ++j) {
-          double* hc = &w.Hr(j, j);
           for (int t = 0; t < rho; ++t) {
-            axpy(n2 - j, w.Wt(j, t), &w.Zt(j, t), hc);
-            axpy(n2 - j, w.Zt(j, t), &w.Wt(j, t), hc);
+            ca[2 * t] = w.Wt(j, t), pa[2 * t] = &w.Zt(j, t);
+            ca[2 * t + 1] = w.Zt(j, t), pa[2 * t + 1] = &w.Wt(j, t);
           }
+          multiAxpy(n2 - j, 2 * rho, ca, pa, &w.Hr(j, j));
         }
       }
       // Riccati step on the free inputs u2: Ruu = L L', V' = Hr[u2 rows..]' L^-T,
@@ -686,16 +721,20 @@ struct RiccatiIpmSolver::Impl {
         const auto Lr = w.Hr.topLeftCorner(nz, nz);
         // V' = rows [nz, n2) x columns [0, nz) of Hr ((nx+1) x nz), overwritten in place
         auto Vt = [&](int i, int t) -> double& { return w.Hr(nz + i, t); };
+        double* ca = w.mcoef.data();
+        const double** pa = w.mptr.data();
         for (int t = 0; t < nz; ++t) {
           double* vt = &Vt(0, t);
-          for (int r = 0; r < t; ++r) axpy(nx + 1, -Lr(t, r), &Vt(0, r), vt);
+          for (int r = 0; r < t; ++r) ca[r] = -Lr(t, r), pa[r] = &Vt(0, r);
+          multiAxpy(nx + 1, t, ca, pa, vt);
           const double inv = 1.0 / Lr(t, t);
           for (int i = 0; i <= nx; ++i) vt[i] *= inv;
         }
         for (int j = 0; j < nx; ++j) {
           double* pc = &P(j, j);
           std::copy_n(&w.Hr(nz + j, nz + j), nx - j, pc);
-          for (int t = 0; t < nz; ++t) axpy(nx - j, -Vt(j, t), &Vt(j, t), pc);
+          for (int t = 0; t < nz; ++t) ca[t] = -Vt(j, t), pa[t] = &Vt(j, t);
+          multiAxpy(nx - j, nz, ca, pa, pc);
         }
         for (int i = 0; i < nx; ++i) {
           double acc = w.Hr(nz + nx, nz + i);
@@ -706,7 +745,8 @@ struct RiccatiIpmSolver::Impl {
         for (int t = nz - 1; t >= 0; --t) {
           double* kt = &w.Kt(0, t);
           for (int i = 0; i <= nx; ++i) kt[i] = -Vt(i, t);
-          for (int r = t + 1; r < nz; ++r) axpy(nx + 1, -Lr(r, t), &w.Kt(0, r), kt);
+          for (int r = t + 1; r < nz; ++r) ca[r - t - 1] = -Lr(r, t), pa[r - t - 1] = &w.Kt(0, r);
+          multiAxpy(nx + 1, nz - t - 1, ca, pa, kt);
           const double inv = 1.0 / Lr(t, t);
           for (int i = 0; i <= nx; ++i) kt[i] *= inv;
         }

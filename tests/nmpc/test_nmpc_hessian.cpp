@@ -106,12 +106,18 @@ void checkInstance(Instance inst) {
       m.constraintHessianSparsity(k, Pxx, Pxu, Puu);
       for (int j = 0; j < nx; ++j)
         for (int i = 0; i < nx; ++i)
-          if (!Pxx(i, j)) EXPECT_EQ(H(i, j), 0.0) << "xx " << i << "," << j << " stage " << k;
+          if (!Pxx(i, j)) {
+            EXPECT_EQ(H(i, j), 0.0) << "xx " << i << "," << j << " stage " << k;
+          }
       for (int j = 0; j < nu; ++j) {
         for (int i = 0; i < nx; ++i)
-          if (!Pxu(i, j)) EXPECT_EQ(H(i, nx + j), 0.0) << "xu " << i << "," << j;
+          if (!Pxu(i, j)) {
+            EXPECT_EQ(H(i, nx + j), 0.0) << "xu " << i << "," << j;
+          }
         for (int i = 0; i < nu; ++i)
-          if (!Puu(i, j)) EXPECT_EQ(H(nx + i, nx + j), 0.0) << "uu " << i << "," << j;
+          if (!Puu(i, j)) {
+            EXPECT_EQ(H(nx + i, nx + j), 0.0) << "uu " << i << "," << j;
+          }
       }
       ++checked;
     }
