@@ -5,7 +5,8 @@ from sympy.printing.c import C99CodePrinter
 
 
 class Printer(C99CodePrinter):
-    """C99 printer that writes small integer powers as products (no pow calls)."""
+    """C99 printer that writes small integer and half-integer powers as products and sqrt (no pow
+    calls)."""
 
     def _print_Pow(self, expr):
         b, e = expr.args
@@ -20,6 +21,11 @@ class Printer(C99CodePrinter):
             return f"std::sqrt({self._print(b)})"
         if e == sp.Rational(-1, 2):
             return f"(1.0/std::sqrt({self._print(b)}))"
+        if e.is_Rational and e.q == 2 and 3 <= abs(e.p) <= 7:
+            # b^(k/2) = b^((k-1)/2) sqrt(b): a sqrt and products instead of a pow call
+            base = self.parenthesize(b, 1000)
+            prod = "*".join([base] * ((abs(e.p) - 1) // 2) + [f"std::sqrt({self._print(b)})"])
+            return f"({prod})" if e.p > 0 else f"(1.0/({prod}))"
         return super()._print_Pow(expr)
 
     def _print_Function(self, expr):
