@@ -1,8 +1,9 @@
 #pragma once
 // Ipopt back end for OcpProblem: the same problem transcribed as one sparse NLP (variables
-// [x_0, u_0, x_1, ..., x_N], exact sparse Jacobians from the stage model, Gauss-Newton
-// Lagrangian Hessian = the quadratic cost's Hessian, like RiccatiIpmSolver). Ipopt stays behind
-// a pimpl; this header needs Eigen and std only.
+// [x_0, u_0, x_1, ..., x_N], exact sparse Jacobians from the stage model, the same Lagrangian
+// Hessian as RiccatiIpmSolver: exact (cost + StageModel::constraintHessian, sparse pattern) when
+// the model provides it and exact_hessian is set, else Gauss-Newton). Ipopt stays behind a
+// pimpl; this header needs Eigen and std only.
 #include <memory>
 #include <string>
 

@@ -2,8 +2,10 @@
 // The structure-exploiting OCP solver: Ipopt's primal-dual interior-point algorithm (slacks,
 // fraction-to-boundary, monotone barrier update, filter line search, inertia correction) with
 // its Newton steps from a generalized Riccati recursion (as in Fatrop) that eliminates the stage
-// equality constraints inside the recursion. Gauss-Newton Hessian: the Hessian of the quadratic
-// cost (the constraint curvature is dropped). Cost per iteration is linear in N.
+// equality constraints inside the recursion. Hessian: exact (cost + the stage model's
+// constraint curvature, CommonSolverOptions::exact_hessian) when the model provides it, else
+// Gauss-Newton (the cost's). Products with [B A] follow the model's dynamics sparsity. Cost per
+// iteration is linear in N.
 //
 // All memory is allocated in the constructor; solve(), prepare(), feedback() and shift() do not
 // allocate and never throw. See docs/ocp_solver.md.
