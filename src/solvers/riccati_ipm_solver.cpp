@@ -16,6 +16,7 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 using Clock = std::chrono::steady_clock;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
+using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 
 // BA' P BA as a symmetric rank update through P = L L' (fewer flops) pays off with SSE2 only;
 // with AVX, Eigen's general GEMM kernel is faster than its triangular ones at these sizes.
@@ -98,8 +99,8 @@ struct RiccatiIpmSolver::Impl {
     MatrixXd Lp;             // Cholesky factor of P_{k+1}
     VectorXd hg;             // gradient of the stage problem
     MatrixXd Ha;             // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
-    MatrixXd E;              // constraint rows m_max x (nv+1)
-    MatrixXd L;              // row operations m_max x m_max
+    RowMatrix E;             // constraint rows m_max x (nv+1) (row operations: row-major)
+    RowMatrix L;             // row operations m_max x m_max
     std::vector<int> perm;   // permuted u position -> original u index
     int rho = 0, m = 0, mk = 0, m_next = 0;
     double inconsistency = 0.0;
@@ -207,8 +208,8 @@ struct RiccatiIpmSolver::Impl {
       w.Lp = MatrixXd::Zero(nx, nx);
       w.hg = VectorXd::Zero(w.nv);
       w.Ha = MatrixXd::Zero(w.nv + 1, w.nv + 1);
-      w.E = MatrixXd::Zero(std::max(w.m_max, 1), w.nv + 1);
-      w.L = MatrixXd::Zero(std::max(w.m_max, 1), std::max(w.m_max, 1));
+      w.E = RowMatrix::Zero(std::max(w.m_max, 1), w.nv + 1);
+      w.L = RowMatrix::Zero(std::max(w.m_max, 1), std::max(w.m_max, 1));
       w.perm.assign(std::max(w.nu, 1), 0);
       w.pidx.assign(w.nv + 1, 0);
       w.Wt = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
@@ -680,13 +681,17 @@ struct RiccatiIpmSolver::Impl {
         if (rho + j >= nu) {
           Hr.col(j).tail(n2 - j) = w.Ha.col(pj).tail(n2 - j);
         } else {
-          for (int i = j; i < n2; ++i) Hr(i, j) = ha(pidx[rho + i], pj);
+          // u2 rows permuted, the x and 1 rows (below the diagonal of column pj) are not
+          for (int i = j; i < nz; ++i) Hr(i, j) = ha(pidx[rho + i], pj);
+          Hr.col(j).tail(na - nu) = w.Ha.col(pj).tail(na - nu);
         }
       }
       if (rho > 0) {
         // Hp1t = (rows [0, rho) of Hp)', W' by back substitution on U11 = E[0:rho, 0:rho]
-        for (int t = 0; t < rho; ++t)
-          for (int i = 0; i < na; ++i) w.Hp1t(i, t) = ha(pidx[i], pidx[t]);
+        for (int t = 0; t < rho; ++t) {
+          for (int i = 0; i < nu; ++i) w.Hp1t(i, t) = ha(pidx[i], pidx[t]);
+          w.Hp1t.col(t).tail(na - nu) = w.Ha.col(pidx[t]).tail(na - nu);
+        }
         double* ca = w.mcoef.data();
         const double** pa = w.mptr.data();
         for (int t = rho - 1; t >= 0; --t) {
