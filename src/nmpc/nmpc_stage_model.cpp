@@ -417,28 +417,23 @@ bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::C
 }
 
 // Every constraint row is linear in (x, u) and in the outputs of the generated contact functions,
-// so its curvature is a weighted sum of the generated weighted Hessians.
-void NmpcStageModel::outputWeights(int k, const ocp::ConstVecRef& mu, const ocp::ConstVecRef& z,
-                                   bool& acc, bool& fl, bool& kin) {
-  wacc_.setZero();
-  wfl_.setZero();
-  wkin_.setZero();
-  acc = fl = kin = false;
+// so its curvature is a weighted sum of the generated weighted Hessians. This lists, once for
+// both the weights and the sparsity pattern, each (row, output, coefficient) of stage k:
+// f(equality, row, output, output index, coefficient).
+template <class F>
+void NmpcStageModel::forEachCurvedTerm(int k, F&& f) const {
   for (int r = 0; r < nEq_[k]; ++r) {
     const RowSpec& s = eqRow_[k][r];
     const int i = s.wheel, a = s.comp;
     switch (s.kind) {
       case Row::RollingContact:
-        wacc_[3 * i + a] += mu[r];
-        acc = true;
+        f(true, r, CurvedOutput::ContactAcc, 3 * i + a, 1.0);
         break;
       case Row::TouchdownVel:
-        wkin_[kKinBlock * i + kKinVc + a] += mu[r];
-        kin = true;
+        f(true, r, CurvedOutput::ContactKinematics, kKinBlock * i + kKinVc + a, 1.0);
         break;
       case Row::TouchdownHeight:
-        wkin_[kKinBlock * i + kKinPc + 2] += mu[r];
-        kin = true;
+        f(true, r, CurvedOutput::ContactKinematics, kKinBlock * i + kKinPc + 2, 1.0);
         break;
       default:  // linear rows
         break;
@@ -451,23 +446,42 @@ void NmpcStageModel::outputWeights(int k, const ocp::ConstVecRef& mu, const ocp:
       case Row::FrictionFace: {
         const int t = s.comp < 2 ? 0 : 1;
         const double sg = (s.comp % 2 == 0) ? 1.0 : -1.0;
-        wfl_[3 * i + t] += sg * z[r];
-        wfl_[3 * i + 2] -= s.value * z[r];
-        fl = true;
+        f(false, r, CurvedOutput::ContactForceLocal, 3 * i + t, sg);
+        f(false, r, CurvedOutput::ContactForceLocal, 3 * i + 2, -s.value);
         break;
       }
       case Row::NormalMax:
-        wfl_[3 * i + 2] += z[r];
-        fl = true;
+        f(false, r, CurvedOutput::ContactForceLocal, 3 * i + 2, 1.0);
         break;
       case Row::Clearance:
-        wkin_[kKinBlock * i + kKinPc + 2] -= z[r];
-        kin = true;
+        f(false, r, CurvedOutput::ContactKinematics, kKinBlock * i + kKinPc + 2, -1.0);
         break;
       default:  // linear rows
         break;
     }
   }
+}
+
+void NmpcStageModel::outputWeights(int k, const ocp::ConstVecRef& mu, const ocp::ConstVecRef& z,
+                                   bool& acc, bool& fl, bool& kin) {
+  wacc_.setZero();
+  wfl_.setZero();
+  wkin_.setZero();
+  acc = fl = kin = false;
+  forEachCurvedTerm(k, [&](bool eq, int r, CurvedOutput out, int idx, double coef) {
+    const double y = coef * (eq ? mu[r] : z[r]);
+    switch (out) {
+      case CurvedOutput::ContactAcc:
+        wacc_[idx] += y, acc = true;
+        break;
+      case CurvedOutput::ContactForceLocal:
+        wfl_[idx] += y, fl = true;
+        break;
+      case CurvedOutput::ContactKinematics:
+        wkin_[idx] += y, kin = true;
+        break;
+    }
+  });
 }
 
 namespace {
@@ -551,23 +565,19 @@ void NmpcStageModel::constraintHessianSparsity(int k, Eigen::Ref<ocp::BoolMatrix
   };
   if (has_u)
     for (int r = 0; r < nq_; ++r) addRow(qddPx_, &qddPu_, r);
-  for (int r = 0; r < nEq_[k]; ++r) {
-    const RowSpec& s = eqRow_[k][r];
-    const int i = s.wheel, a = s.comp;
-    if (s.kind == Row::RollingContact) addRow(accPx_, &accPu_, 3 * i + a);
-    if (s.kind == Row::TouchdownVel) addRow(kinPx_, nullptr, kKinBlock * i + kKinVc + a);
-    if (s.kind == Row::TouchdownHeight) addRow(kinPx_, nullptr, kKinBlock * i + kKinPc + 2);
-  }
-  for (int r = 0; r < nIn_[k]; ++r) {
-    const RowSpec& s = inRow_[k][r];
-    const int i = s.wheel;
-    if (s.kind == Row::FrictionFace) {
-      addRow(flPx_, &flPu_, 3 * i + (s.comp < 2 ? 0 : 1));
-      addRow(flPx_, &flPu_, 3 * i + 2);
+  forEachCurvedTerm(k, [&](bool, int, CurvedOutput out, int idx, double) {
+    switch (out) {
+      case CurvedOutput::ContactAcc:
+        addRow(accPx_, &accPu_, idx);
+        break;
+      case CurvedOutput::ContactForceLocal:
+        addRow(flPx_, &flPu_, idx);
+        break;
+      case CurvedOutput::ContactKinematics:
+        addRow(kinPx_, nullptr, idx);
+        break;
     }
-    if (s.kind == Row::NormalMax) addRow(flPx_, &flPu_, 3 * i + 2);
-    if (s.kind == Row::Clearance) addRow(kinPx_, nullptr, kKinBlock * i + kKinPc + 2);
-  }
+  });
 }
 
 void NmpcStageModel::rowSparsity(const RowSpec& s, Eigen::Ref<ocp::BoolMatrix> Px,

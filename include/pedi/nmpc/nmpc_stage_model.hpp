@@ -106,6 +106,10 @@ class NmpcStageModel final : public ocp::StageModel {
   // constraint-Hessian scratch: output weights and generated non-zeros
   Eigen::VectorXd wq_, wacc_, wfl_, wkin_;
   std::vector<double> hnz_;
+  /// The generated functions whose outputs the curved constraint rows are linear in.
+  enum class CurvedOutput : unsigned char { ContactAcc, ContactForceLocal, ContactKinematics };
+  template <class F>
+  void forEachCurvedTerm(int k, F&& f) const;
   /// Output weights of stage k's rows (the rows are linear in these generated outputs).
   void outputWeights(int k, const ocp::ConstVecRef& mu, const ocp::ConstVecRef& z, bool& acc,
                      bool& fl, bool& kin);
