@@ -875,6 +875,22 @@ struct RiccatiIpmSolver::Impl {
     return r;
   }
 
+  // Mean and smallest s_i z_i over all inequality rows of the current iterate; false if none.
+  bool complementarity(double& avg, double& mn) const {
+    double sum = 0.0;
+    int n = 0;
+    mn = kInf;
+    for (int k = 0; k <= N; ++k)
+      for (int i = 0; i < ni(k); ++i) {
+        const double c = cur[k].s[i] * cur[k].z[i];
+        sum += c;
+        mn = std::min(mn, c);
+        ++n;
+      }
+    avg = n > 0 ? sum / n : 0.0;
+    return n > 0;
+  }
+
   void fractionToBoundary(double tau, double& ap, double& ad) const {
     ap = 1.0;
     ad = 1.0;
@@ -1063,14 +1079,12 @@ struct RiccatiIpmSolver::Impl {
       }
     }
     initSlacks(warm, mu);
-    if (warm && have_duals && opt.warm_barrier_from_complementarity) {
+    double avg_compl, min_compl;
+    if (warm && have_duals && opt.warm_barrier_from_complementarity &&
+        complementarity(avg_compl, min_compl)) {
       // a warm start near a solution has s z ~ the last barrier: start there, not at
       // mu_init_warm, or the first iterations only re-centre and come back
-      double sum = 0.0;
-      int n = 0;
-      for (int k = 0; k <= N; ++k)
-        for (int i = 0; i < ni(k); ++i) sum += cur[k].s[i] * cur[k].z[i], ++n;
-      if (n > 0) mu = std::min(mu, std::max({opt.mu_min, opt.tol / 10.0, sum / n}));
+      mu = std::min(mu, std::max({opt.mu_min, opt.tol / 10.0, avg_compl}));
     }
     nfilter = 0;
     double theta, phi, cost;
@@ -1097,17 +1111,9 @@ struct RiccatiIpmSolver::Impl {
       if (err <= opt.tol) return finish(SolverStatus::Solved, t0, best_err, err);
       // barrier update: adaptive (LOQO centrality rule) until a line search fails, then monotone
       if (adaptive) {
-        double sum = 0.0, mn = kInf;
-        int n = 0;
-        for (int k = 0; k <= N; ++k)
-          for (int i = 0; i < ni(k); ++i) {
-            const double c = cur[k].s[i] * cur[k].z[i];
-            sum += c;
-            mn = std::min(mn, c);
-            ++n;
-          }
-        if (n > 0) {
-          const double avg = sum / n, xi = std::max(mn / avg, 1e-12);
+        double avg, mn;
+        if (complementarity(avg, mn)) {
+          const double xi = std::max(mn / avg, 1e-12);
           const double sigma = 0.1 * std::pow(std::min(0.05 * (1.0 - xi) / xi, 2.0), 3);
           // safeguard: keep the barrier above a fraction of the infeasibility
           const double floor_mu = std::max({opt.mu_min, opt.tol / 10.0, 1e-2 * primal});
