@@ -112,7 +112,6 @@ class OcpTnlp : public Ipopt::TNLP {
     }
     // Hessian pattern: lower triangle of each stage block [x; u] of the cost Hessian, plus the
     // constraint curvature's pattern with the exact Hessian
-    exact_ = exact_hessian && m.hasConstraintHessian();
     hes_.clear();
     hes_val_.clear();
     hes_ij_.clear();
@@ -126,7 +125,7 @@ class OcpTnlp : public Ipopt::TNLP {
       H.bottomLeftCorner(nuk(k), nx_) = c.M.transpose();
       H.bottomRightCorner(nuk(k), nuk(k)) = c.R;
       BoolMatrix pat = BoolMatrix::Constant(nv, nv, false);
-      if (exact_) {
+      if (exact_hessian) {
         BoolMatrix pxx(nx_, nx_), pxu(nx_, nuk(k)), puu(nuk(k), nuk(k));
         pxx.setConstant(true), pxu.setConstant(true), puu.setConstant(true);
         if (sparse_) m.constraintHessianSparsity(k, pxx, pxu, puu);
@@ -147,7 +146,8 @@ class OcpTnlp : public Ipopt::TNLP {
     }
   }
 
-  bool exact_hessian = true;  ///< set before setup()
+  /// Exact Lagrangian Hessian (the model must have constraintHessian()); set before setup().
+  bool exact_hessian = false;
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac_g, Index& nnz_h_lag,
                     IndexStyleEnum& index_style) override {
@@ -328,7 +328,7 @@ class OcpTnlp : public Ipopt::TNLP {
       for (size_t i = 0; i < hes_.size(); ++i) iRow[i] = hes_[i].row, jCol[i] = hes_[i].col;
       return true;
     }
-    if (!exact_) {
+    if (!exact_hessian) {
       for (size_t i = 0; i < hes_.size(); ++i) values[i] = obj_factor * hes_val_[i];
       return true;
     }
@@ -432,7 +432,6 @@ class OcpTnlp : public Ipopt::TNLP {
   std::vector<double> hes_val_;
   std::vector<Src> hes_ij_;   ///< stage and [x; u] entry of each Hessian non-zero
   std::vector<MatrixXd> Hk_;  ///< per-stage constraint curvature scratch ([x; u])
-  bool exact_ = false;
 };
 
 }  // namespace
@@ -466,8 +465,8 @@ struct IpoptOcpSolver::Impl {
       o.SetNumericValue("tol", opt.tol);
       o.SetNumericValue("bound_relax_factor", opt.bound_relax_factor);
       o.SetStringValue("linear_solver", opt.linear_solver);
-      o.SetStringValue("hessian_constant",
-                       opt.exact_hessian && prob.model().hasConstraintHessian() ? "no" : "yes");
+      const bool exact = opt.exact_hessian && prob.model().hasConstraintHessian();
+      o.SetStringValue("hessian_constant", exact ? "no" : "yes");
       o.SetStringValue("mu_strategy", "monotone");
       if (have_guess) {
         o.SetStringValue("warm_start_init_point", "yes");
@@ -481,7 +480,7 @@ struct IpoptOcpSolver::Impl {
       if (app->Initialize() != Ipopt::Solve_Succeeded) return status = SolverStatus::InvalidInput;
       nlp->warm = have_guess;
       nlp->have_duals = have_guess && have_duals;
-      nlp->exact_hessian = opt.exact_hessian;
+      nlp->exact_hessian = exact;
       nlp->setup();
       const Ipopt::ApplicationReturnStatus r = app->OptimizeTNLP(nlp);
       switch (r) {
