@@ -30,11 +30,6 @@ using namespace pedi::nmpc_test;
 
 constexpr int kEpisode = 8;
 
-void shiftReference(NmpcReference& r) {
-  for (size_t k = 0; k + 1 < r.x.size(); ++k) r.x[k] = r.x[k + 1];
-  for (size_t k = 0; k + 1 < r.u.size(); ++k) r.u[k] = r.u[k + 1];
-}
-
 struct Loop {
   std::unique_ptr<Nmpc> nmpc;
   InstanceSetup init, cur;
@@ -56,10 +51,7 @@ struct Loop {
       nmpc->solve(cur.x0, cur.ref, cur.schedule);
       step = 0;
     }
-    cur.x0 = nmpc->solution().x[1];
-    cur.x0[trb::kVel + trb::kTorsoPos] += 0.01;
-    shiftReference(cur.ref);
-    cur.schedule.shift();
+    advanceShifted(nmpc->solution(), 0.01, cur);
     ++step;
   }
 };

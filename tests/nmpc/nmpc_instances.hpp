@@ -100,4 +100,15 @@ inline void fill(Instance inst, const Nmpc& nmpc, InstanceSetup& s) {
   }
 }
 
+/// One step of the perfect-model closed loop of the warm-start benchmark and tests: the measured
+/// state is the plan's x_1 plus `push` m/s of torso forward velocity; reference and schedule move
+/// one stage (their last stage repeated).
+inline void advanceShifted(const NmpcSolution& plan, double push, InstanceSetup& s) {
+  s.x0 = plan.x[1];
+  s.x0[trb::kVel + trb::kTorsoPos] += push;
+  for (size_t k = 0; k + 1 < s.ref.x.size(); ++k) s.ref.x[k] = s.ref.x[k + 1];
+  for (size_t k = 0; k + 1 < s.ref.u.size(); ++k) s.ref.u[k] = s.ref.u[k + 1];
+  s.schedule.shift();
+}
+
 }  // namespace pedi::nmpc_test

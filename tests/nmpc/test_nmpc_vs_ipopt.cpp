@@ -288,12 +288,7 @@ TEST(NmpcHessian, ExactAndGaussNewtonSameOptimumExactFewerIterations) {
       EXPECT_LE(relativeDifference(a.x, a.u, b.x, b.u), 1e-5) << name(inst);
       it_exact += a.stats.iterations;
       it_gn += b.stats.iterations;
-      // next MPC step: measured state = predicted x_1 plus a push, shifted reference/schedule
-      s.x0 = a.x[1];
-      s.x0[trb::kVel + trb::kTorsoPos] += 0.01;
-      for (size_t k = 0; k + 1 < s.ref.x.size(); ++k) s.ref.x[k] = s.ref.x[k + 1];
-      for (size_t k = 0; k + 1 < s.ref.u.size(); ++k) s.ref.u[k] = s.ref.u[k + 1];
-      s.schedule.shift();
+      advanceShifted(a, 0.01, s);
     }
     std::printf("%s: iterations over 4 MPC steps: exact Hessian %d, Gauss-Newton %d\n", name(inst),
                 it_exact, it_gn);
