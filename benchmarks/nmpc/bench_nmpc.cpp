@@ -76,6 +76,7 @@ void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N
   Loop L(inst, be, N);
   CallTimes times;
   int fails = 0;
+  double split[3] = {0.0, 0.0, 0.0};
   for (auto _ : st) {
     st.PauseTiming();
     L.next();
@@ -86,10 +87,20 @@ void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N
     L.iters += s.stats.iterations;
     ++L.solves;
     fails += s.status != NmpcStatus::Solved;
+    split[0] += s.stats.model_time_s;
+    split[1] += s.stats.hessian_time_s;
+    split[2] += s.stats.newton_time_s;
   }
   st.counters["iterations"] = L.iters / std::max(1, L.solves);
   st.counters["not_solved"] = fails;
   st.counters["p99_ms"] = times.quantile(0.99);
+  if (be == ocp::SolverBackend::RiccatiIpm) {
+    // mean split of a solve: model values + Jacobians, curvature, Newton system
+    const double n = std::max(1, L.solves);
+    st.counters["model_ms"] = 1e3 * split[0] / n;
+    st.counters["hess_ms"] = 1e3 * split[1] / n;
+    st.counters["newton_ms"] = 1e3 * split[2] / n;
+  }
 }
 
 void coldSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be) {

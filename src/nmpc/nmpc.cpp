@@ -480,6 +480,9 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
     sol_.stats.complementarity = st.complementarity;
     sol_.stats.objective = st.objective;
     sol_.stats.solver_time_s = st.solve_time_s;
+    sol_.stats.model_time_s = st.model_time_s;
+    sol_.stats.hessian_time_s = st.hessian_time_s;
+    sol_.stats.newton_time_s = st.newton_time_s;
   }
   sol_.stats.solve_time_s = since(t0);
   return sol_;

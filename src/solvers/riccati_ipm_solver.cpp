@@ -311,6 +311,12 @@ struct RiccatiIpmSolver::Impl {
 
   // Evaluates all functions at v into e (with Jacobians and cost gradient if jac).
   bool evaluate(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac) {
+    const auto t0 = Clock::now();
+    const bool ok = evaluateStages(vs, es, jac);
+    st.model_time_s += seconds(t0, Clock::now());
+    return ok;
+  }
+  bool evaluateStages(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac) {
     StageModel& model = prob.model();
     for (int k = 0; k <= N; ++k) {
       const Vars& v = vs[k];
@@ -447,10 +453,13 @@ struct RiccatiIpmSolver::Impl {
       w.H = w.Hcost;
       if (exact) {
         // H is [u; x] ordered; the recursion reads its lower triangle only
-        if (!model.constraintHessian(k, v.x, v.u, k < N ? cur[k + 1].lam : empty_u, v.mu.head(w.nc),
-                                     v.z.head(w.ng), w.H.bottomRightCorner(nx, nx),
-                                     w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu)))
-          return false;
+        const auto th = Clock::now();
+        const bool ok =
+            model.constraintHessian(k, v.x, v.u, k < N ? cur[k + 1].lam : empty_u, v.mu.head(w.nc),
+                                    v.z.head(w.ng), w.H.bottomRightCorner(nx, nx),
+                                    w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu));
+        st.hessian_time_s += seconds(th, Clock::now());
+        if (!ok) return false;
         if (!w.H.allFinite()) return false;
       }
       w.h = e.gradf;
@@ -765,6 +774,20 @@ struct RiccatiIpmSolver::Impl {
       if (!std::isfinite(P.sum() + w.p.sum())) return false;
     }
     return true;
+  }
+
+  // Newton system at the current iterate (condensation, curvature, backward recursion), timed.
+  bool newtonSystem(double mu_, bool exact) {
+    const auto t0 = Clock::now();
+    const double hess0 = st.hessian_time_s;
+    const bool ok = condense(mu_, exact) && factorise();
+    st.newton_time_s += seconds(t0, Clock::now()) - (st.hessian_time_s - hess0);
+    return ok;
+  }
+  void newtonStep(const Eigen::Ref<const VectorXd>& dx0) {
+    const auto t0 = Clock::now();
+    forward(dx0);
+    st.newton_time_s += seconds(t0, Clock::now());
   }
 
   // Backward pass with Ipopt-style inertia correction (increasing delta_w).
@@ -1138,10 +1161,10 @@ struct RiccatiIpmSolver::Impl {
       if (seconds(t0, Clock::now()) > opt.time_limit_s)
         return finish(SolverStatus::TimeLimit, t0, best_err, err);
       // Newton step
-      if (!condense(mu, opt.exact_hessian) || !factorise())
+      if (!newtonSystem(mu, opt.exact_hessian))
         return finish(SolverStatus::NumericalFailure, t0, best_err, err);
       wk[0].tx = prob.x0 - cur[0].x;
-      forward(wk[0].tx);
+      newtonStep(wk[0].tx);
       const double inc = inconsistency();
       incons_count = inc > std::max(1e-6, 10 * opt.tol) ? incons_count + 1 : 0;
       if (incons_count >= 8) return finish(SolverStatus::LocalInfeasibility, t0, best_err, err);
@@ -1264,7 +1287,7 @@ struct RiccatiIpmSolver::Impl {
           if (!(v.z[i] > 0.0)) v.z[i] = mu / v.s[i];
         }
     }
-    if (!condense(mu, opt.rti_exact_hessian) || !factorise()) {
+    if (!newtonSystem(mu, opt.rti_exact_hessian)) {
       status = SolverStatus::NumericalFailure;
       return status;
     }
@@ -1283,7 +1306,8 @@ struct RiccatiIpmSolver::Impl {
     }
     prob.x0 = x0;
     wk[0].tx = x0 - cur[0].x;
-    forward(wk[0].tx);
+    st.model_time_s = st.hessian_time_s = st.newton_time_s = 0.0;  // this call's only
+    newtonStep(wk[0].tx);
     // Full Newton step on x, u and the equality multipliers (so that u_0 is the step's
     // feedback law at x0); slacks and inequality multipliers are kept positive componentwise.
     const double tau = std::max(opt.tau_min, 1.0 - mu);

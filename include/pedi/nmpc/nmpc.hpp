@@ -52,6 +52,9 @@ struct NmpcStats {
   double objective = 0.0;        ///< OCP objective (paper's cost, no 1/2)
   double solve_time_s = 0.0;     ///< the whole call (setup + solver)
   double solver_time_s = 0.0;    ///< inside the solver
+  /// Split of solver_time_s (Riccati IPM; 0 for Ipopt): model values and Jacobians,
+  /// constraint curvature, Newton system (condensation, recursion, forward pass).
+  double model_time_s = 0.0, hessian_time_s = 0.0, newton_time_s = 0.0;
   ocp::SolverStatus solver_status = ocp::SolverStatus::InvalidInput;
   bool warm_started = false;
 };

@@ -27,6 +27,11 @@ struct SolverStats {
   double solve_time_s = 0.0;
   double barrier = 0.0;     ///< final barrier parameter (interior-point back ends)
   int regularisations = 0;  ///< inertia corrections done (Riccati IPM)
+  // Where solve_time_s went (Riccati IPM; as acados' time_lin / time_qp): the rest is the
+  // line search's bookkeeping, residuals and setup.
+  double model_time_s = 0.0;    ///< stage-model values and Jacobians (line-search trials too)
+  double hessian_time_s = 0.0;  ///< constraint curvature (StageModel::constraintHessian)
+  double newton_time_s = 0.0;   ///< condensation, backward recursion and forward pass
 };
 
 enum class SolverBackend { RiccatiIpm, Ipopt };
