@@ -54,7 +54,8 @@ target_include_directories(pedipulation PUBLIC
 # Public headers need Eigen only; every other dependency stays behind the shared library.
 target_link_libraries(pedipulation
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT NLopt::nlopt urdfdom::urdfdom_model SuiteSparse::cholmod yaml-cpp)
+  PRIVATE PkgConfig::IPOPT NLopt::nlopt urdfdom::urdfdom_model SuiteSparse::cholmod yaml-cpp
+          Threads::Threads)
 # Generated straight-line code: no errno from sqrt (its inputs are positive by construction).
 file(GLOB PEDI_GENERATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/generated/*.cpp)
 set_source_files_properties(${PEDI_GENERATED_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

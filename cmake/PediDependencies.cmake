@@ -6,6 +6,7 @@ find_package(NLopt REQUIRED CONFIG)                    # libnlopt-cxx-dev
 find_package(urdfdom REQUIRED CONFIG)                  # liburdfdom-dev
 find_package(SuiteSparseLibs REQUIRED)                 # libsuitesparse-dev (cmake/FindSuiteSparseLibs)
 find_package(yaml-cpp REQUIRED CONFIG)                 # libyaml-cpp-dev
+find_package(Threads REQUIRED)                         # the solvers' helper thread
 if(NOT TARGET NLopt::nlopt AND TARGET NLopt::nlopt_cxx)
   add_library(NLopt::nlopt ALIAS NLopt::nlopt_cxx)
 endif()

@@ -37,9 +37,10 @@ struct Loop {
   double iters = 0.0;
   int solves = 0;
 
-  Loop(Instance inst, ocp::SolverBackend be, int N) {
+  Loop(Instance inst, ocp::SolverBackend be, int N, int threads = 1) {
     NmpcConfig c = baseConfig(inst, N);
     c.backend = be;
+    c.riccati.num_threads = threads;
     nmpc = std::make_unique<Nmpc>(TrbParams::tron1(), c);
     fill(inst, *nmpc, init);
   }
@@ -72,8 +73,8 @@ struct CallTimes {
   }
 };
 
-void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N) {
-  Loop L(inst, be, N);
+void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N, int threads = 1) {
+  Loop L(inst, be, N, threads);
   CallTimes times;
   int fails = 0;
   double split[3] = {0.0, 0.0, 0.0};
@@ -117,8 +118,8 @@ void coldSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be) {
   st.counters["not_solved"] = fails;
 }
 
-void rtiStep(benchmark::State& st, Instance inst) {
-  Loop L(inst, ocp::SolverBackend::RiccatiIpm, 25);
+void rtiStep(benchmark::State& st, Instance inst, int threads = 1) {
+  Loop L(inst, ocp::SolverBackend::RiccatiIpm, 25, threads);
   int fails = 0;
   double feedback_s = 0.0;
   CallTimes times;
@@ -158,6 +159,17 @@ void registerAll() {
     benchmark::RegisterBenchmark(key("rti", i, "riccati").c_str(), [i](benchmark::State& s) {
       rtiStep(s, i);
     })->Unit(benchmark::kMillisecond);
+    // with the helper thread (RiccatiIpmOptions::num_threads = 2): real time is what counts,
+    // the CPU time column is the calling thread's only
+    benchmark::RegisterBenchmark(
+        key("warm", i, "riccati_2t").c_str(),
+        [i](benchmark::State& s) { warmSolve(s, i, B::RiccatiIpm, 25, 2); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
+    benchmark::RegisterBenchmark(key("rti", i, "riccati_2t").c_str(),
+                                 [i](benchmark::State& s) { rtiStep(s, i, 2); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
     benchmark::RegisterBenchmark(key("warm", i, "ipopt").c_str(), [i](benchmark::State& s) {
       warmSolve(s, i, B::Ipopt, 25);
     })->Unit(benchmark::kMillisecond);
@@ -195,7 +207,9 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     std::printf("\nSummary: median real time [ms], ratios = Ipopt warm / this. CPU: %s\n",
                 pedi::bench::cpuModel().c_str());
     table(real_);
-    std::printf("\nSame with the median CPU time (less sensitive to other processes)\n");
+    std::printf(
+        "\nSame with the median CPU time (less sensitive to other processes; for the _2t runs the "
+        "calling thread's only)\n");
     table(cpu_);
   }
 
@@ -205,15 +219,18 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       auto it = m.find(k);
       return it == m.end() ? 0.0 : it->second;
     };
-    std::printf("%-16s %8s %8s %8s %8s %8s %10s %8s %8s %11s\n", "instance", "cold", "warm",
-                "warm_p99", "rti", "rti_p99", "ipopt_warm", "ip/warm", "ip/rti", "it warm/ip");
+    std::printf("%-16s %7s %7s %8s %7s %7s %8s %7s %10s %7s %7s %8s %11s\n", "instance", "cold",
+                "warm", "warm_p99", "rti", "rti_p99", "warm_2t", "rti_2t", "ipopt_warm", "ip/warm",
+                "ip/rti", "ip/warm2t", "it warm/ip");
     for (Instance i : kInstances) {
       const double c = get(key("cold", i, "riccati")), w = get(key("warm", i, "riccati")),
-                   r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt"));
-      std::printf("%-16s %8.3f %8.3f %8.3f %8.3f %8.3f %10.3f %8.1f %8.1f %5.1f/%-5.1f\n", name(i),
-                  c, w, p99_[key("warm", i, "riccati")], r, p99_[key("rti", i, "riccati")], ip,
-                  ip / w, ip / r, iters_[key("warm", i, "riccati")],
-                  iters_[key("warm", i, "ipopt")]);
+                   r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt")),
+                   w2 = get(key("warm", i, "riccati_2t")), r2 = get(key("rti", i, "riccati_2t"));
+      std::printf(
+          "%-16s %7.3f %7.3f %8.3f %7.3f %7.3f %8.3f %7.3f %10.3f %7.1f %7.1f %8.1f %5.1f/%-5.1f\n",
+          name(i), c, w, p99_[key("warm", i, "riccati")], r, p99_[key("rti", i, "riccati")], w2, r2,
+          ip, ip / w, ip / r, ip / w2, iters_[key("warm", i, "riccati")],
+          iters_[key("warm", i, "ipopt")]);
     }
     std::printf("horizon sweep (warm, stance_forward):\n");
     for (int N : {10, 25, 50, 75, 100}) {

@@ -47,26 +47,29 @@ NmpcStageModel::NmpcStageModel(const TrbParams& params, const NmpcConfig& config
   nIn_.assign(N_ + 1, 0);
   eqRow_.assign(N_ + 1, {});
   inRow_.assign(N_ + 1, {});
-  A_.setZero(nx_, nx_);
-  B_.setZero(nx_, nu_);
-  acc_.setZero(6);
-  fl_.setZero(6);
-  kin_.setZero(2 * kKinBlock);
-  acc_x_.setZero(6, nx_);
-  acc_u_.setZero(6, nu_);
-  fl_x_.setZero(6, nx_);
-  fl_u_.setZero(6, nu_);
-  kin_x_.setZero(2 * kKinBlock, nx_);
-  wq_.setZero(nq_);
-  wacc_.setZero(6);
-  wfl_.setZero(6);
-  wkin_.setZero(2 * kKinBlock);
-  hnz_.assign(
-      std::max({g::trb_qdd_hess_nnz, g::trb_contact_acc_hess_nnz,
-                g::trb_contact_force_local_hess_nnz, g::trb_contact_kinematics_hess_nnz,
-                g::trbo1d_qdd_hess_nnz, g::trbo1d_contact_acc_hess_nnz,
-                g::trbo1d_contact_force_local_hess_nnz, g::trbo1d_contact_kinematics_hess_nnz}),
-      0.0);
+  scratch_.resize(kMaxWorkers);
+  for (Scratch& sc : scratch_) {
+    sc.A.setZero(nx_, nx_);
+    sc.B.setZero(nx_, nu_);
+    sc.acc.setZero(6);
+    sc.fl.setZero(6);
+    sc.kin.setZero(2 * kKinBlock);
+    sc.acc_x.setZero(6, nx_);
+    sc.acc_u.setZero(6, nu_);
+    sc.fl_x.setZero(6, nx_);
+    sc.fl_u.setZero(6, nu_);
+    sc.kin_x.setZero(2 * kKinBlock, nx_);
+    sc.wq.setZero(nq_);
+    sc.wacc.setZero(6);
+    sc.wfl.setZero(6);
+    sc.wkin.setZero(2 * kKinBlock);
+    sc.hnz.assign(
+        std::max({g::trb_qdd_hess_nnz, g::trb_contact_acc_hess_nnz,
+                  g::trb_contact_force_local_hess_nnz, g::trb_contact_kinematics_hess_nnz,
+                  g::trbo1d_qdd_hess_nnz, g::trbo1d_contact_acc_hess_nnz,
+                  g::trbo1d_contact_force_local_hess_nnz, g::trbo1d_contact_kinematics_hess_nnz}),
+        0.0);
+  }
   qddPx_.resize(nq_, nx_);
   qddPu_.resize(nq_, nu_);
   accPx_.resize(6, nx_);
@@ -197,6 +200,7 @@ void NmpcStageModel::buildRows(int k) {
 
 bool NmpcStageModel::dynamics(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
                               ocp::VecRef x_next, ocp::MatRef A, ocp::MatRef B, bool jac) {
+  Scratch& sc = scratch();
   const double* p = p_[k].data();
   if (!jac) {
     if (trbo_)
@@ -207,33 +211,35 @@ bool NmpcStageModel::dynamics(int k, const ocp::ConstVecRef& x, const ocp::Const
   }
   const bool directA = A.innerStride() == 1 && A.outerStride() == A.rows();
   const bool directB = B.innerStride() == 1 && B.outerStride() == B.rows();
-  double* Ad = directA ? A.data() : A_.data();
-  double* Bd = directB ? B.data() : B_.data();
+  double* Ad = directA ? A.data() : sc.A.data();
+  double* Bd = directB ? B.data() : sc.B.data();
   if (trbo_)
     g::trbo1d_step_jac(x.data(), u.data(), p, cfg_.dt, x_next.data(), Ad, Bd);
   else
     g::trb_step_jac(x.data(), u.data(), p, cfg_.dt, x_next.data(), Ad, Bd);
-  if (!directA) A = A_;
-  if (!directB) B = B_;
+  if (!directA) A = sc.A;
+  if (!directB) B = sc.B;
   return true;
 }
 
 void NmpcStageModel::evalContactKinematics(const double* x, const double* p, bool jac) {
+  Scratch& sc = scratch();
   if (jac) {
     if (trbo_)
-      g::trbo1d_contact_kinematics_jac(x, p, kin_.data(), kin_x_.data());
+      g::trbo1d_contact_kinematics_jac(x, p, sc.kin.data(), sc.kin_x.data());
     else
-      g::trb_contact_kinematics_jac(x, p, kin_.data(), kin_x_.data());
+      g::trb_contact_kinematics_jac(x, p, sc.kin.data(), sc.kin_x.data());
   } else {
     if (trbo_)
-      g::trbo1d_contact_kinematics(x, p, kin_.data());
+      g::trbo1d_contact_kinematics(x, p, sc.kin.data());
     else
-      g::trb_contact_kinematics(x, p, kin_.data());
+      g::trb_contact_kinematics(x, p, sc.kin.data());
   }
 }
 
 bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
                                 ocp::VecRef c, ocp::MatRef Cx, ocp::MatRef Cu, bool jac) {
+  Scratch& sc = scratch();
   const int n = nEq_[k];
   if (n == 0) return true;
   const double* p = p_[k].data();
@@ -246,14 +252,16 @@ bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::Con
   if (need_acc) {
     if (jac) {
       if (trbo_)
-        g::trbo1d_contact_acc_jac(x.data(), u.data(), p, acc_.data(), acc_x_.data(), acc_u_.data());
+        g::trbo1d_contact_acc_jac(x.data(), u.data(), p, sc.acc.data(), sc.acc_x.data(),
+                                  sc.acc_u.data());
       else
-        g::trb_contact_acc_jac(x.data(), u.data(), p, acc_.data(), acc_x_.data(), acc_u_.data());
+        g::trb_contact_acc_jac(x.data(), u.data(), p, sc.acc.data(), sc.acc_x.data(),
+                               sc.acc_u.data());
     } else {
       if (trbo_)
-        g::trbo1d_contact_acc(x.data(), u.data(), p, acc_.data());
+        g::trbo1d_contact_acc(x.data(), u.data(), p, sc.acc.data());
       else
-        g::trb_contact_acc(x.data(), u.data(), p, acc_.data());
+        g::trb_contact_acc(x.data(), u.data(), p, sc.acc.data());
     }
   }
   if (need_kin) evalContactKinematics(x.data(), p, jac);
@@ -270,10 +278,10 @@ bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::Con
     }
     switch (s.kind) {
       case Row::RollingContact:
-        c[r] = acc_[3 * i + a];
+        c[r] = sc.acc[3 * i + a];
         if (jac) {
-          Cx.row(r) = acc_x_.row(3 * i + a);
-          Cu.row(r) = acc_u_.row(3 * i + a);
+          Cx.row(r) = sc.acc_x.row(3 * i + a);
+          Cu.row(r) = sc.acc_u.row(3 * i + a);
         }
         break;
       case Row::SwingForce:
@@ -282,16 +290,16 @@ bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::Con
         break;
       case Row::TouchdownVel: {
         const bool obj = s.value != 0.0;
-        c[r] = kin_[kKinBlock * i + kKinVc + a] - (obj ? x[sdot] * e_o_[a] : 0.0);
+        c[r] = sc.kin[kKinBlock * i + kKinVc + a] - (obj ? x[sdot] * e_o_[a] : 0.0);
         if (jac) {
-          Cx.row(r) = kin_x_.row(kKinBlock * i + kKinVc + a);
+          Cx.row(r) = sc.kin_x.row(kKinBlock * i + kKinVc + a);
           if (obj) Cx(r, sdot) -= e_o_[a];
         }
         break;
       }
       case Row::TouchdownHeight:
-        c[r] = kin_[kKinBlock * i + kKinPc + 2] - s.value;
-        if (jac) Cx.row(r) = kin_x_.row(kKinBlock * i + kKinPc + 2);
+        c[r] = sc.kin[kKinBlock * i + kKinPc + 2] - s.value;
+        if (jac) Cx.row(r) = sc.kin_x.row(kKinBlock * i + kKinPc + 2);
         break;
       case Row::ObjectStick: {
         double lr = 0.0;
@@ -324,6 +332,7 @@ bool NmpcStageModel::equalities(int k, const ocp::ConstVecRef& x, const ocp::Con
 
 bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
                                   ocp::VecRef gv, ocp::MatRef Gx, ocp::MatRef Gu, bool jac) {
+  Scratch& sc = scratch();
   const int n = nIn_[k];
   if (n == 0) return true;
   const double* p = p_[k].data();
@@ -336,16 +345,16 @@ bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::C
   if (need_fl) {
     if (jac) {
       if (trbo_)
-        g::trbo1d_contact_force_local_jac(x.data(), u.data(), p, fl_.data(), fl_x_.data(),
-                                          fl_u_.data());
+        g::trbo1d_contact_force_local_jac(x.data(), u.data(), p, sc.fl.data(), sc.fl_x.data(),
+                                          sc.fl_u.data());
       else
-        g::trb_contact_force_local_jac(x.data(), u.data(), p, fl_.data(), fl_x_.data(),
-                                       fl_u_.data());
+        g::trb_contact_force_local_jac(x.data(), u.data(), p, sc.fl.data(), sc.fl_x.data(),
+                                       sc.fl_u.data());
     } else {
       if (trbo_)
-        g::trbo1d_contact_force_local(x.data(), u.data(), p, fl_.data());
+        g::trbo1d_contact_force_local(x.data(), u.data(), p, sc.fl.data());
       else
-        g::trb_contact_force_local(x.data(), u.data(), p, fl_.data());
+        g::trb_contact_force_local(x.data(), u.data(), p, sc.fl.data());
     }
   }
   if (need_kin) evalContactKinematics(x.data(), p, jac);
@@ -366,23 +375,23 @@ bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::C
         const int t = s.comp < 2 ? 0 : 1;                  // tangential axis x or y
         const double sg = (s.comp % 2 == 0) ? 1.0 : -1.0;  // +l_t or -l_t
         const int rt = 3 * i + t, rz = 3 * i + 2;
-        gv[r] = sg * fl_[rt] - s.value * fl_[rz];
+        gv[r] = sg * sc.fl[rt] - s.value * sc.fl[rz];
         if (jac) {
-          Gx.row(r) = sg * fl_x_.row(rt) - s.value * fl_x_.row(rz);
-          Gu.row(r) = sg * fl_u_.row(rt) - s.value * fl_u_.row(rz);
+          Gx.row(r) = sg * sc.fl_x.row(rt) - s.value * sc.fl_x.row(rz);
+          Gu.row(r) = sg * sc.fl_u.row(rt) - s.value * sc.fl_u.row(rz);
         }
         break;
       }
       case Row::NormalMax:
-        gv[r] = fl_[3 * i + 2] - s.value;
+        gv[r] = sc.fl[3 * i + 2] - s.value;
         if (jac) {
-          Gx.row(r) = fl_x_.row(3 * i + 2);
-          Gu.row(r) = fl_u_.row(3 * i + 2);
+          Gx.row(r) = sc.fl_x.row(3 * i + 2);
+          Gu.row(r) = sc.fl_u.row(3 * i + 2);
         }
         break;
       case Row::Clearance:
-        gv[r] = s.value - kin_[kKinBlock * i + kKinPc + 2];
-        if (jac) Gx.row(r) = -kin_x_.row(kKinBlock * i + kKinPc + 2);
+        gv[r] = s.value - sc.kin[kKinBlock * i + kKinPc + 2];
+        if (jac) Gx.row(r) = -sc.kin_x.row(kKinBlock * i + kKinPc + 2);
         break;
       case Row::CoulombStick: {
         double Nn = mo * grav;
@@ -464,21 +473,22 @@ void NmpcStageModel::forEachCurvedTerm(int k, F&& f) const {
 
 void NmpcStageModel::outputWeights(int k, const ocp::ConstVecRef& mu, const ocp::ConstVecRef& z,
                                    bool& acc, bool& fl, bool& kin) {
-  wacc_.setZero();
-  wfl_.setZero();
-  wkin_.setZero();
+  Scratch& sc = scratch();
+  sc.wacc.setZero();
+  sc.wfl.setZero();
+  sc.wkin.setZero();
   acc = fl = kin = false;
   forEachCurvedTerm(k, [&](bool eq, int r, CurvedOutput out, int idx, double coef) {
     const double y = coef * (eq ? mu[r] : z[r]);
     switch (out) {
       case CurvedOutput::ContactAcc:
-        wacc_[idx] += y, acc = true;
+        sc.wacc[idx] += y, acc = true;
         break;
       case CurvedOutput::ContactForceLocal:
-        wfl_[idx] += y, fl = true;
+        sc.wfl[idx] += y, fl = true;
         break;
       case CurvedOutput::ContactKinematics:
-        wkin_[idx] += y, kin = true;
+        sc.wkin[idx] += y, kin = true;
         break;
     }
   });
@@ -509,10 +519,11 @@ bool NmpcStageModel::constraintHessian(int k, const ocp::ConstVecRef& x, const o
                                        const ocp::ConstVecRef& lam_next, const ocp::ConstVecRef& mu,
                                        const ocp::ConstVecRef& z, ocp::MatRef Hxx, ocp::MatRef Hxu,
                                        ocp::MatRef Huu) {
+  Scratch& sc = scratch();
   if (mu.size() != nEq_[k] || z.size() != nIn_[k]) return false;
   const double* p = p_[k].data();
   const bool has_u = k < N_;
-  double* nz = hnz_.data();
+  double* nz = sc.hnz.data();
 #define PEDI_HESS(fn, ...)                                                                         \
   do {                                                                                             \
     if (trbo_) {                                                                                   \
@@ -529,14 +540,14 @@ bool NmpcStageModel::constraintHessian(int k, const ocp::ConstVecRef& x, const o
     if (lam_next.size() != nx_) return false;
     // lam' F with q+ = q + dt (v + dt qdd), v+ = v + dt qdd: only qdd is curved
     const double dt = cfg_.dt;
-    for (int i = 0; i < nq_; ++i) wq_[i] = dt * dt * lam_next[i] + dt * lam_next[nq_ + i];
-    PEDI_HESS(qdd, x.data(), u.data(), p, wq_.data());
+    for (int i = 0; i < nq_; ++i) sc.wq[i] = dt * dt * lam_next[i] + dt * lam_next[nq_ + i];
+    PEDI_HESS(qdd, x.data(), u.data(), p, sc.wq.data());
   }
   bool acc, fl, kin;
   outputWeights(k, mu, z, acc, fl, kin);
-  if (has_u && acc) PEDI_HESS(contact_acc, x.data(), u.data(), p, wacc_.data());
-  if (has_u && fl) PEDI_HESS(contact_force_local, x.data(), u.data(), p, wfl_.data());
-  if (kin) PEDI_HESS(contact_kinematics, x.data(), p, wkin_.data());
+  if (has_u && acc) PEDI_HESS(contact_acc, x.data(), u.data(), p, sc.wacc.data());
+  if (has_u && fl) PEDI_HESS(contact_force_local, x.data(), u.data(), p, sc.wfl.data());
+  if (kin) PEDI_HESS(contact_kinematics, x.data(), p, sc.wkin.data());
 #undef PEDI_HESS
   return true;
 }

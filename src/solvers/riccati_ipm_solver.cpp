@@ -3,11 +3,14 @@
 
 #include <Eigen/Cholesky>
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <limits>
 #include <utility>
+
+#include "helper_thread.hpp"
 
 namespace pedi::ocp {
 
@@ -148,6 +151,17 @@ struct RiccatiIpmSolver::Impl {
   // filter
   std::vector<std::pair<double, double>> filter;
   int nfilter = 0;
+  // helper thread (num_threads = 2 and a model that allows concurrent stages) and the per-stage
+  // flags of its look-ahead condensation
+  std::unique_ptr<HelperThread> helper;
+  std::unique_ptr<std::atomic<int>[]> ready;  // per stage: 0 pending, 1 condensed, 2 failed
+  struct LookAhead {
+    std::atomic<int> next{-1};  // next stage to condense (claimed by fetch_sub / CAS)
+    std::atomic<bool> failed{false};
+    double mu = 0.0;
+    bool exact = false;
+    bool active = false;  // backward() waits for the flags
+  } la;
 
   Impl(OcpProblem& p, const Options& o) : prob(p), opt(o), N(p.N()), nx(p.nx()), nu(p.nu()) {
     cur.resize(N + 1);
@@ -236,6 +250,10 @@ struct RiccatiIpmSolver::Impl {
     filter.assign(256, {0.0, 0.0});
     sol.resize(p);
     readDynamicsSparsity();
+    if (std::min(opt.num_threads, p.model().maxConcurrentStages()) >= 2) {
+      ready = std::make_unique<std::atomic<int>[]>(N + 1);
+      helper = std::make_unique<HelperThread>(1);
+    }
   }
 
   void readDynamicsSparsity() {
@@ -312,48 +330,63 @@ struct RiccatiIpmSolver::Impl {
   // Evaluates all functions at v into e (with Jacobians and cost gradient if jac).
   bool evaluate(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac) {
     const auto t0 = Clock::now();
-    const bool ok = evaluateStages(vs, es, jac);
+    bool ok;
+    if (helper) {
+      // the helper takes the upper half of the stages (the cost per stage is about uniform)
+      const int split = (N + 1) / 2;
+      bool ok_helper = true;
+      auto task = [&] {
+        for (int k = split; k <= N && ok_helper; ++k) ok_helper = evaluateStage(vs, es, jac, k);
+      };
+      helper->run(task);
+      ok = true;
+      for (int k = 0; k < split && ok; ++k) ok = evaluateStage(vs, es, jac, k);
+      helper->wait();
+      ok = ok && ok_helper;
+    } else {
+      ok = true;
+      for (int k = 0; k <= N && ok; ++k) ok = evaluateStage(vs, es, jac, k);
+    }
     st.model_time_s += seconds(t0, Clock::now());
     return ok;
   }
-  bool evaluateStages(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac) {
+  // Stage k of evaluate() (runs on the helper thread for the upper half of the stages).
+  bool evaluateStage(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac, int k) {
     StageModel& model = prob.model();
-    for (int k = 0; k <= N; ++k) {
-      const Vars& v = vs[k];
-      Work& w = wk[k];
-      Eval& e = es[k];
-      const VectorXd& u = v.u;
-      if (k < N) {
-        if (!model.dynamics(k, v.x, v.u, e.f, e.BA.rightCols(nx), e.BA.leftCols(nu), jac))
-          return false;
-        if (!e.f.allFinite()) return false;
-      }
-      if (w.nc > 0) {
-        if (!model.equalities(k, v.x, u, e.c.head(w.nc), e.C.block(0, w.nu, w.nc, nx),
-                              e.C.block(0, 0, w.nc, w.nu), jac))
-          return false;
-        if (!e.c.head(w.nc).allFinite()) return false;
-      }
-      if (w.ng > 0) {
-        if (!model.inequalities(k, v.x, u, e.g.head(w.ng), e.G.block(0, w.nu, w.ng, nx),
-                                e.G.block(0, 0, w.ng, w.nu), jac))
-          return false;
-        if (!e.g.head(w.ng).allFinite()) return false;
-      }
-      w.dwr.head(w.nu) = v.u - w.wref.head(w.nu);
-      w.dwr.tail(nx) = v.x - w.wref.tail(nx);
-      VectorXd& hd = jac ? e.gradf : w.ctmp;
-      if (w.hcost_diagonal)
-        hd = w.Hcost.diagonal().cwiseProduct(w.dwr);
-      else
-        hd.noalias() = w.Hcost * w.dwr;
-      e.cost = 0.5 * w.dwr.dot(hd);
-      if (jac) e.gradf += w.lin;
-      e.cost += w.lin.head(w.nu).dot(v.u) + w.lin.tail(nx).dot(v.x);
-      // (a sum is non-finite iff an entry is, barring overflow, which errs on the safe side)
-      if (jac && !std::isfinite(e.BA.sum() + e.C.topRows(w.nc).sum() + e.G.topRows(w.ng).sum()))
+    const Vars& v = vs[k];
+    Work& w = wk[k];
+    Eval& e = es[k];
+    const VectorXd& u = v.u;
+    if (k < N) {
+      if (!model.dynamics(k, v.x, v.u, e.f, e.BA.rightCols(nx), e.BA.leftCols(nu), jac))
         return false;
+      if (!e.f.allFinite()) return false;
     }
+    if (w.nc > 0) {
+      if (!model.equalities(k, v.x, u, e.c.head(w.nc), e.C.block(0, w.nu, w.nc, nx),
+                            e.C.block(0, 0, w.nc, w.nu), jac))
+        return false;
+      if (!e.c.head(w.nc).allFinite()) return false;
+    }
+    if (w.ng > 0) {
+      if (!model.inequalities(k, v.x, u, e.g.head(w.ng), e.G.block(0, w.nu, w.ng, nx),
+                              e.G.block(0, 0, w.ng, w.nu), jac))
+        return false;
+      if (!e.g.head(w.ng).allFinite()) return false;
+    }
+    w.dwr.head(w.nu) = v.u - w.wref.head(w.nu);
+    w.dwr.tail(nx) = v.x - w.wref.tail(nx);
+    VectorXd& hd = jac ? e.gradf : w.ctmp;
+    if (w.hcost_diagonal)
+      hd = w.Hcost.diagonal().cwiseProduct(w.dwr);
+    else
+      hd.noalias() = w.Hcost * w.dwr;
+    e.cost = 0.5 * w.dwr.dot(hd);
+    if (jac) e.gradf += w.lin;
+    e.cost += w.lin.head(w.nu).dot(v.u) + w.lin.tail(nx).dot(v.x);
+    // (a sum is non-finite iff an entry is, barring overflow, which errs on the safe side)
+    if (jac && !std::isfinite(e.BA.sum() + e.C.topRows(w.nc).sum() + e.G.topRows(w.ng).sum()))
+      return false;
     return true;
   }
 
@@ -444,55 +477,60 @@ struct RiccatiIpmSolver::Impl {
   // Newton system: condensation of the inequalities into H, h.
   // Returns false when the model's constraint Hessian failed or is not finite.
   bool condense(double mu_, bool exact) {
+    for (int k = 0; k <= N; ++k)
+      if (!condenseStage(k, mu_, exact, st.hessian_time_s)) return false;
+    return true;
+  }
+  // Stage k of condense(); the curvature's time is added to hess_s. Runs on the helper thread
+  // (look-ahead of the recursion) when there is one.
+  bool condenseStage(int k, double mu_, bool exact, double& hess_s) {
     StageModel& model = prob.model();
     exact = exact && model.hasConstraintHessian();
-    for (int k = 0; k <= N; ++k) {
-      Work& w = wk[k];
-      const Eval& e = ev[k];
-      const Vars& v = cur[k];
-      w.H = w.Hcost;
-      if (exact) {
-        // H is [u; x] ordered; the recursion reads its lower triangle only
-        const auto th = Clock::now();
-        const bool ok =
-            model.constraintHessian(k, v.x, v.u, k < N ? cur[k + 1].lam : empty_u, v.mu.head(w.nc),
-                                    v.z.head(w.ng), w.H.bottomRightCorner(nx, nx),
-                                    w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu));
-        st.hessian_time_s += seconds(th, Clock::now());
-        if (!ok) return false;
-        if (!w.H.allFinite()) return false;
-      }
-      w.h = e.gradf;
-      const int n = ni(k);
-      for (int i = 0; i < n; ++i) {
-        const double si = v.s[i];
-        w.sig[i] = v.z[i] / si;
-        w.rg[i] = ineqValue(v, e, k, i) + si;
-        w.coef[i] = mu_ / si + w.sig[i] * w.rg[i];
-      }
-      // H += G' Sigma G (lower triangle; the recursion reads only that) over the non-zeros of
-      // each row: constraint rows touch a few variables (friction faces ~12 of 42), so this is
-      // ~10x fewer multiply-adds than the dense rank update.
-      int* nzi = w.gnz.data();
-      for (int i = 0; i < w.ng; ++i) {
-        int n = 0;
-        for (int j = 0; j < w.nv; ++j)
-          if (e.G(i, j) != 0.0) nzi[n++] = j;
-        const double sg = w.sig[i];
-        for (int a = 0; a < n; ++a) {
-          const int ja = nzi[a];
-          const double ga = sg * e.G(i, ja);
-          for (int b = a; b < n; ++b) w.H(nzi[b], ja) += ga * e.G(i, nzi[b]);
-        }
-      }
-      if (w.ng > 0) w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
-      for (int j = 0; j < w.nb; ++j) {
-        const int idx = w.bidx[j];
-        w.H(idx, idx) += w.sig[w.ng + j];
-        w.h[idx] += w.bsgn[j] * w.coef[w.ng + j];
-      }
-      if (k < N) w.b = e.f - cur[k + 1].x;
+    Work& w = wk[k];
+    const Eval& e = ev[k];
+    const Vars& v = cur[k];
+    w.H = w.Hcost;
+    if (exact) {
+      // H is [u; x] ordered; the recursion reads its lower triangle only
+      const auto th = Clock::now();
+      const bool ok =
+          model.constraintHessian(k, v.x, v.u, k < N ? cur[k + 1].lam : empty_u, v.mu.head(w.nc),
+                                  v.z.head(w.ng), w.H.bottomRightCorner(nx, nx),
+                                  w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu));
+      hess_s += seconds(th, Clock::now());
+      if (!ok) return false;
+      if (!w.H.allFinite()) return false;
     }
+    w.h = e.gradf;
+    const int n = ni(k);
+    for (int i = 0; i < n; ++i) {
+      const double si = v.s[i];
+      w.sig[i] = v.z[i] / si;
+      w.rg[i] = ineqValue(v, e, k, i) + si;
+      w.coef[i] = mu_ / si + w.sig[i] * w.rg[i];
+    }
+    // H += G' Sigma G (lower triangle; the recursion reads only that) over the non-zeros of
+    // each row: constraint rows touch a few variables (friction faces ~12 of 42), so this is
+    // ~10x fewer multiply-adds than the dense rank update.
+    int* nzi = w.gnz.data();
+    for (int i = 0; i < w.ng; ++i) {
+      int n = 0;
+      for (int j = 0; j < w.nv; ++j)
+        if (e.G(i, j) != 0.0) nzi[n++] = j;
+      const double sg = w.sig[i];
+      for (int a = 0; a < n; ++a) {
+        const int ja = nzi[a];
+        const double ga = sg * e.G(i, ja);
+        for (int b = a; b < n; ++b) w.H(nzi[b], ja) += ga * e.G(i, nzi[b]);
+      }
+    }
+    if (w.ng > 0) w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
+    for (int j = 0; j < w.nb; ++j) {
+      const int idx = w.bidx[j];
+      w.H(idx, idx) += w.sig[w.ng + j];
+      w.h[idx] += w.bsgn[j] * w.coef[w.ng + j];
+    }
+    if (k < N) w.b = e.f - cur[k + 1].x;
     return true;
   }
 
@@ -532,8 +570,10 @@ struct RiccatiIpmSolver::Impl {
   }
 
   // Backward generalized Riccati recursion with regularisation delta on the Hessian.
+  // During a look-ahead (la.active) stage k first waits for its condensed system.
   bool backward(double delta) {
     // terminal stage
+    if (la.active && !stageCondensed(N)) return false;
     {
       Work& w = wk[N];
       w.P = w.H.selfadjointView<Eigen::Lower>();
@@ -554,6 +594,7 @@ struct RiccatiIpmSolver::Impl {
       }
     }
     for (int k = N - 1; k >= 0; --k) {
+      if (la.active && !stageCondensed(k)) return false;
       Work& w = wk[k];
       const Work& wn = wk[k + 1];
       const Eval& e = ev[k];
@@ -777,12 +818,56 @@ struct RiccatiIpmSolver::Impl {
   }
 
   // Newton system at the current iterate (condensation, curvature, backward recursion), timed.
+  // With a helper thread, the helper condenses stages N, N-1, ... while this thread runs the
+  // recursion right behind it (the recursion at stage k needs only stage k's condensed system);
+  // a stage the helper has not claimed yet when the recursion reaches it is condensed here.
   bool newtonSystem(double mu_, bool exact) {
     const auto t0 = Clock::now();
     const double hess0 = st.hessian_time_s;
-    const bool ok = condense(mu_, exact) && factorise();
-    st.newton_time_s += seconds(t0, Clock::now()) - (st.hessian_time_s - hess0);
+    bool ok;
+    // (only with curvature: a Gauss-Newton condensation is cheaper than moving its result to
+    // the other core's cache)
+    if (helper && exact && prob.model().hasConstraintHessian()) {
+      for (int k = 0; k <= N; ++k) ready[k].store(0, std::memory_order_relaxed);
+      la.next.store(N, std::memory_order_relaxed);
+      la.failed.store(false, std::memory_order_relaxed);
+      la.mu = mu_;
+      la.exact = exact;
+      double hess_helper = 0.0;
+      auto task = [&] {
+        for (int k; (k = la.next.fetch_sub(1, std::memory_order_acq_rel)) >= 0;)
+          condenseClaimed(k, hess_helper);
+      };
+      helper->run(task);
+      la.active = true;
+      ok = backward(0.0);
+      la.active = false;
+      helper->wait();
+      ok = ok || (!la.failed.load() && factoriseRegularised());
+      // the curvature ran beside the recursion: the helper's time is added, not subtracted
+      st.hessian_time_s += hess_helper;
+      st.newton_time_s += seconds(t0, Clock::now());
+    } else {
+      ok = condense(mu_, exact) && factorise();
+      st.newton_time_s += seconds(t0, Clock::now()) - (st.hessian_time_s - hess0);
+    }
     return ok;
+  }
+  // Look-ahead condensation: condense stage k (claimed from la.next) and publish its flag.
+  void condenseClaimed(int k, double& hess_s) {
+    const bool okk =
+        !la.failed.load(std::memory_order_relaxed) && condenseStage(k, la.mu, la.exact, hess_s);
+    if (!okk) la.failed.store(true, std::memory_order_relaxed);
+    ready[k].store(okk ? 1 : 2, std::memory_order_release);
+  }
+  // The recursion's wait for stage k's condensed system: claims and condenses it here when the
+  // helper has not got to it. False when a condensation failed.
+  bool stageCondensed(int k) {
+    int expected = k;
+    if (ready[k].load(std::memory_order_acquire) == 0 &&
+        la.next.compare_exchange_strong(expected, k - 1, std::memory_order_acq_rel))
+      condenseClaimed(k, st.hessian_time_s);
+    return awaitFlag(ready[k]) == 1;
   }
   void newtonStep(const Eigen::Ref<const VectorXd>& dx0) {
     const auto t0 = Clock::now();
@@ -791,10 +876,10 @@ struct RiccatiIpmSolver::Impl {
   }
 
   // Backward pass with Ipopt-style inertia correction (increasing delta_w).
-  bool factorise() {
-    double delta = 0.0;
-    if (backward(0.0)) return true;
-    delta = delta_w_last == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last / 3.0);
+  bool factorise() { return backward(0.0) || factoriseRegularised(); }
+  // Inertia correction after backward(0) failed.
+  bool factoriseRegularised() {
+    double delta = delta_w_last == 0.0 ? 1e-4 : std::max(1e-20, delta_w_last / 3.0);
     for (int it = 0; it < 40; ++it) {
       ++nreg;
       if (backward(delta)) {

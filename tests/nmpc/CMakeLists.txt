@@ -3,3 +3,4 @@
 pedi_add_gtest(test_nmpc_vs_ipopt SOURCES test_nmpc_vs_ipopt.cpp)
 pedi_add_gtest(test_nmpc_robustness SOURCES test_nmpc_robustness.cpp LIBS pedi_test_alloc)
 pedi_add_gtest(test_nmpc_hessian SOURCES test_nmpc_hessian.cpp)
+pedi_add_gtest(test_nmpc_threads SOURCES test_nmpc_threads.cpp)

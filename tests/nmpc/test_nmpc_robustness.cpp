@@ -194,9 +194,11 @@ TEST(NmpcRti, PrepareFeedbackTracksTheFullSolve) {
 }
 
 namespace {
-void checkNoAllocation(Instance inst, bool check_solve = true) {
+void checkNoAllocation(Instance inst, int threads = 1) {
   {
-    Nmpc nmpc(TrbParams::tron1(), baseConfig(inst));
+    NmpcConfig cfg = baseConfig(inst);
+    cfg.riccati.num_threads = threads;
+    Nmpc nmpc(TrbParams::tron1(), cfg);
     InstanceSetup s;
     fill(inst, nmpc, s);
     ASSERT_EQ(nmpc.solve(s.x0, s.ref, s.schedule).status, NmpcStatus::Solved);  // warm-up
@@ -217,11 +219,10 @@ void checkNoAllocation(Instance inst, bool check_solve = true) {
     const std::size_t n_bad = counter.count();
     EXPECT_EQ(st_solve, NmpcStatus::Solved) << name(inst);
     EXPECT_EQ(st_rti, NmpcStatus::RtiStep) << name(inst);
-    if (check_solve) {
-      EXPECT_EQ(n_solve, 0u) << name(inst) << ": solve() allocated";
-    }
-    EXPECT_EQ(n_rti, 0u) << name(inst) << ": prepare()/feedback() allocated";
-    EXPECT_EQ(n_bad, 0u) << name(inst) << ": the fallback allocated";
+    EXPECT_EQ(n_solve, 0u) << name(inst) << " threads " << threads << ": solve() allocated";
+    EXPECT_EQ(n_rti, 0u) << name(inst) << " threads " << threads
+                         << ": prepare()/feedback() allocated";
+    EXPECT_EQ(n_bad, 0u) << name(inst) << " threads " << threads << ": the fallback allocated";
   }
 }
 }  // namespace
@@ -232,4 +233,7 @@ TEST(NmpcAllocation, SolvePrepareFeedbackDoNotAllocate) {
   checkNoAllocation(Instance::LateralStep);
   // the warm TRBO step backtracks in the line search (function-only evaluations)
   checkNoAllocation(Instance::TrboPush);
+  // with the helper thread (the counter sees every thread's allocations)
+  checkNoAllocation(Instance::StanceForward, 2);
+  checkNoAllocation(Instance::TrboPush, 2);
 }

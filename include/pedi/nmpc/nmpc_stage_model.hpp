@@ -4,6 +4,7 @@
 // docs/nmpc.md for the list of rows per mode. Everything is sized at construction; set the
 // schedule with setSchedule() (no allocation) before a solve.
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <vector>
 
@@ -58,6 +59,8 @@ class NmpcStageModel final : public ocp::StageModel {
   /// Exact curvature from the generated weighted Hessians (qdd through the semi-implicit step,
   /// contact acceleration, contact forces in the contact frame, contact kinematics).
   bool hasConstraintHessian() const override { return true; }
+  /// Scratch buffers exist per solver thread (currentStageWorker()).
+  int maxConcurrentStages() const override { return kMaxWorkers; }
   bool constraintHessian(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
                          const ocp::ConstVecRef& lam_next, const ocp::ConstVecRef& mu,
                          const ocp::ConstVecRef& z, ocp::MatRef Hxx, ocp::MatRef Hxu,
@@ -97,15 +100,20 @@ class NmpcStageModel final : public ocp::StageModel {
   std::vector<int> nEq_, nIn_;
   std::vector<std::array<RowSpec, 16>> eqRow_, inRow_;
   Eigen::Vector3d e_o_;
-  // scratch (col-major generated outputs)
-  Eigen::MatrixXd A_, B_;
-  Eigen::VectorXd acc_, fl_, kin_;
-  Eigen::MatrixXd acc_x_, acc_u_, fl_x_, fl_u_, kin_x_;
+  // Scratch of one worker thread (col-major generated outputs, curvature weights and
+  // non-zeros): one per solver thread, so that stages can be evaluated concurrently.
+  struct Scratch {
+    Eigen::MatrixXd A, B;
+    Eigen::VectorXd acc, fl, kin;
+    Eigen::MatrixXd acc_x, acc_u, fl_x, fl_u, kin_x;
+    Eigen::VectorXd wq, wacc, wfl, wkin;
+    std::vector<double> hnz;
+  };
+  static constexpr int kMaxWorkers = 2;
+  std::vector<Scratch> scratch_;
+  Scratch& scratch() { return scratch_[std::min(ocp::currentStageWorker(), kMaxWorkers - 1)]; }
   // structural patterns of the generated functions
   Pattern qddPx_, qddPu_, accPx_, accPu_, flPx_, flPu_, kinPx_;
-  // constraint-Hessian scratch: output weights and generated non-zeros
-  Eigen::VectorXd wq_, wacc_, wfl_, wkin_;
-  std::vector<double> hnz_;
   /// The generated functions whose outputs the curved constraint rows are linear in.
   enum class CurvedOutput : unsigned char { ContactAcc, ContactForceLocal, ContactKinematics };
   template <class F>

@@ -19,10 +19,21 @@ using VecRef = Eigen::Ref<Eigen::VectorXd>;
 using MatRef = Eigen::Ref<Eigen::MatrixXd>;
 using BoolMatrix = Eigen::Matrix<bool, Eigen::Dynamic, Eigen::Dynamic>;
 
+/// Which of a solver's threads is calling into the stage model: 0 on the thread that called
+/// the solver, 1..maxConcurrentStages()-1 on its helper threads. A model that supports
+/// concurrent stages keeps one set of scratch buffers per worker and picks it with this.
+int currentStageWorker();
+
 class StageModel {
  public:
   StageModel(int nx, int nu) : nx_(nx), nu_(nu) {}
   virtual ~StageModel() = default;
+
+  /// How many threads may call this model at the same time, each for a different stage k
+  /// (dynamics, equalities, inequalities, constraintHessian; never two calls for one k at once).
+  /// 1 (the default): calls are never concurrent. A solver with more threads
+  /// (RiccatiIpmOptions::num_threads) uses at most this many.
+  virtual int maxConcurrentStages() const { return 1; }
 
   int nx() const { return nx_; }  ///< state size (all stages)
   int nu() const { return nu_; }  ///< input size (stages 0..N-1)

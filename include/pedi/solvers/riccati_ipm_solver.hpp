@@ -41,6 +41,11 @@ struct RiccatiIpmOptions : CommonSolverOptions {
   double bound_relax =
       1e-8;                  ///< inequalities relaxed to g <= bound_relax*max(1,|bound|) (as Ipopt)
   double pivot_tol = 1e-10;  ///< rank decision in the constraint elimination (relative)
+  /// 2: one helper thread (started at construction) evaluates half of the stages and
+  /// condenses stage k-1, k-2, ... (curvature included) while the recursion works on stage k.
+  /// Used only when StageModel::maxConcurrentStages() >= 2; read at construction. Same
+  /// iterates as 1, up to rounding.
+  int num_threads = 1;
   int max_line_search_failures = 4;  ///< consecutive failures before giving up
   int print_level = 0;               ///< > 0: one line per iteration on stdout (not real-time)
 };
