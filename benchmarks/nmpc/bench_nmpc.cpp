@@ -95,6 +95,7 @@ void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N
   st.counters["iterations"] = L.iters / std::max(1, L.solves);
   st.counters["not_solved"] = fails;
   st.counters["p99_ms"] = times.quantile(0.99);
+  st.counters["p50_ms"] = times.quantile(0.5);
   if (be == ocp::SolverBackend::RiccatiIpm) {
     // mean split of a solve: model values + Jacobians, curvature, Newton system
     const double n = std::max(1, L.solves);
@@ -137,6 +138,7 @@ void rtiStep(benchmark::State& st, Instance inst, int threads = 1) {
   }
   st.counters["feedback_us"] = 1e6 * feedback_s / std::max(1, L.solves);
   st.counters["p99_ms"] = times.quantile(0.99);
+  st.counters["p50_ms"] = times.quantile(0.5);
   st.counters["not_rti"] = fails;
 }
 
@@ -200,12 +202,21 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       if (it != r.counters.end()) iters_[n] = it->second.value;
       auto p99 = r.counters.find("p99_ms");
       if (p99 != r.counters.end()) p99_[n] = p99->second.value;
+      auto p50 = r.counters.find("p50_ms");
+      if (p50 != r.counters.end()) p50_[n] = p50->second.value;
     }
   }
   void Finalize() override {
     ConsoleReporter::Finalize();
-    std::printf("\nSummary: median real time [ms], ratios = Ipopt warm / this. CPU: %s\n",
+    std::printf("\nSummary [ms], ratios = Ipopt warm / this. CPU: %s\n",
                 pedi::bench::cpuModel().c_str());
+    // the median call is what a control loop sees most of the time, and unlike the mean it is
+    // not moved by the preemptions of a shared (virtual) machine
+    std::map<std::string, double> p50 = real_;
+    for (const auto& [k, v] : p50_) p50[k] = v;
+    std::printf("Median call (p50 of each call's wall time; cold: mean of the repetition)\n");
+    table(p50);
+    std::printf("\nMean real time (Google Benchmark's, median over repetitions)\n");
     table(real_);
     std::printf(
         "\nSame with the median CPU time (less sensitive to other processes; for the _2t runs the "
@@ -240,7 +251,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                   1e3 * get(k) / N / std::max(1.0, iters_[k]));
     }
   }
-  std::map<std::string, double> real_, cpu_, iters_, p99_;
+  std::map<std::string, double> real_, cpu_, iters_, p99_, p50_;
 };
 
 }  // namespace

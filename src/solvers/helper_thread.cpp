@@ -8,11 +8,10 @@ namespace pedi::ocp {
 
 namespace {
 thread_local int tls_stage_worker = 0;
-// How long the helper polls for the next task before it sleeps: inside a solve its tasks are up
-// to about a millisecond apart, and a condition-variable wake-up costs tens of microseconds on
-// a virtual machine. Between solves (an MPC period later) it sleeps.
+// How long the helper polls for new items before it sleeps: inside a solve its jobs are up to
+// about a millisecond apart, and waking a sleeping thread costs tens of microseconds (more on a
+// virtual machine whose idle CPU is halted). Between solves (an MPC period apart) it sleeps.
 constexpr auto kSpinTime = std::chrono::milliseconds(3);
-constexpr int kSpinPolls = 20000;
 }  // namespace
 
 int currentStageWorker() { return tls_stage_worker; }
@@ -22,54 +21,79 @@ HelperThread::HelperThread(int worker_index) : th_([this, worker_index] { loop(w
 HelperThread::~HelperThread() {
   {
     std::lock_guard<std::mutex> lk(m_);
-    stop_ = true;
+    stop_.store(true);
   }
   cv_.notify_one();
   th_.join();
 }
 
-void HelperThread::start(void (*fn)(void*), void* ctx) {
+void HelperThread::publish(int n, void (*fn)(void*, int), void* ctx) {
+  // the previous job is finished (finish() returned), so nobody reads fn_/ctx_ now
   fn_ = fn;
   ctx_ = ctx;
-  // seq_cst here and on the helper's side (store sleeping_, then read posted_): at least one of
-  // the two sees the other's write, so a task is never posted to a sleeper without a wake-up
-  posted_.fetch_add(1);
+  n_ = n;
+  done_.store(0, std::memory_order_relaxed);
+  gen_ = (gen_ + 1) & ((std::uint64_t{1} << (64 - 2 * kBits)) - 1);
+  // seq_cst store, then read sleeping_ (the helper: store sleeping_, then read state_): at least
+  // one of the two sees the other's write, so a job is never published to a sleeper unnoticed
+  state_.store((gen_ << (2 * kBits)) | (static_cast<std::uint64_t>(n) << kBits));
   if (sleeping_.load()) {
-    // lock so that the notification cannot fall between the helper's check and its sleep
     std::lock_guard<std::mutex> lk(m_);
     cv_.notify_one();
   }
 }
 
-void HelperThread::wait() {
-  const unsigned target = posted_.load(std::memory_order_relaxed);
-  for (int i = 0; done_.load(std::memory_order_acquire) != target; ++i) {
-    if (i < kSpinPolls)
+int HelperThread::claim(std::uint64_t gen, int only) {
+  std::uint64_t s = state_.load(std::memory_order_acquire);
+  for (;;) {
+    if ((s >> (2 * kBits)) != gen) return -1;
+    const int n = static_cast<int>((s >> kBits) & kMask);
+    const int next = static_cast<int>(s & kMask);
+    if (next >= n || (only >= 0 && next != only)) return -1;
+    if (state_.compare_exchange_weak(s, s + 1, std::memory_order_acq_rel)) return next;
+  }
+}
+
+int HelperThread::claimNext() { return claim(gen_); }
+bool HelperThread::claimIf(int i) { return claim(gen_, i) == i; }
+
+void HelperThread::finish() {
+  for (int i; (i = claim(gen_)) >= 0;) {
+    fn_(ctx_, i);
+    complete();
+  }
+  for (int i = 0; done_.load(std::memory_order_acquire) != n_; ++i) {
+    if (i < 20000)
       cpuRelax();
     else
-      std::this_thread::yield();  // the helper may have been descheduled (loaded machine)
+      std::this_thread::yield();  // the helper may have been descheduled mid-item
   }
 }
 
 void HelperThread::loop(int worker_index) {
   tls_stage_worker = worker_index;
-  unsigned seen = 0;
+  std::uint64_t seen = 0;  // last generation worked on
   for (;;) {
     const auto spin_end = std::chrono::steady_clock::now() + kSpinTime;
-    for (int polls = 0; posted_.load(std::memory_order_acquire) == seen; ++polls) {
+    std::uint64_t gen = seen;
+    for (int polls = 0;; ++polls) {
+      gen = state_.load(std::memory_order_acquire) >> (2 * kBits);
+      if (gen != seen || stop_.load(std::memory_order_relaxed)) break;
       cpuRelax();
-      if ((polls & 255) == 255 && std::chrono::steady_clock::now() > spin_end) break;
+      if ((polls & 255) == 255 && std::chrono::steady_clock::now() > spin_end) {
+        std::unique_lock<std::mutex> lk(m_);
+        sleeping_.store(true);
+        cv_.wait(lk, [&] { return stop_.load() || (state_.load() >> (2 * kBits)) != seen; });
+        sleeping_.store(false);
+      }
     }
-    if (posted_.load(std::memory_order_acquire) == seen) {
-      std::unique_lock<std::mutex> lk(m_);
-      sleeping_.store(true);
-      cv_.wait(lk, [&] { return stop_ || posted_.load() != seen; });
-      sleeping_.store(false, std::memory_order_relaxed);
-      if (stop_) return;
+    if (stop_.load()) return;
+    seen = gen;
+    // fn_/ctx_ belong to generation `gen` while one of its items is claimed and not completed
+    for (int i; (i = claim(gen)) >= 0;) {
+      fn_(ctx_, i);
+      complete();
     }
-    ++seen;
-    fn_(ctx_);
-    done_.store(seen, std::memory_order_release);
   }
 }
 

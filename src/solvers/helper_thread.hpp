@@ -1,10 +1,14 @@
 #pragma once
-// One persistent helper thread that runs a task handed to it while the caller works on
-// something else (the Riccati IPM's look-ahead stage work). Started once, at construction; run()
-// and wait() neither allocate nor throw. The helper spins briefly for new work, then sleeps on a
-// condition variable, so an idle solver costs no CPU. Internal to the solvers.
+// One persistent helper thread that shares a list of independent items (the stages of an
+// evaluation or of the look-ahead condensation) with the calling thread. Items are claimed one at
+// a time, in ascending order, by whichever thread gets there first, so a helper that is asleep,
+// slow to wake (a halted virtual CPU) or descheduled never holds the caller up: the caller simply
+// does more of the items itself, and waits only for items the helper is already working on.
+// Started once, at construction; nothing here allocates or throws after that. Internal to the
+// solvers.
 #include <atomic>
 #include <condition_variable>
+#include <cstdint>
 #include <mutex>
 #include <thread>
 #if defined(__x86_64__) || defined(__i386__)
@@ -43,27 +47,49 @@ class HelperThread {
   HelperThread(const HelperThread&) = delete;
   HelperThread& operator=(const HelperThread&) = delete;
 
-  /// Starts `f()` on the helper; `f` must stay alive until wait() returns. One task at a time.
+  /// Publishes items 0..n-1 of `f(int)`; `f` must stay alive until finish() returns. Then the
+  /// caller claims items with claimNext() / claimIf() and must end with finish().
   template <class F>
-  void run(F& f) {
-    start(
-        +[](void* c) { (*static_cast<F*>(c))(); }, &f);
+  void begin(int n, F& f) {
+    publish(
+        n, +[](void* c, int i) { (*static_cast<F*>(c))(i); }, &f);
   }
-  /// Blocks until the task started by run() has finished (returns at once if none).
-  void wait();
+  /// The next unclaimed item (now claimed by the caller), or -1 when all are claimed.
+  int claimNext();
+  /// Claims item i if it is the next unclaimed one.
+  bool claimIf(int i);
+  /// The caller reports an item it claimed as done.
+  void complete() { done_.fetch_add(1, std::memory_order_acq_rel); }
+  /// Runs every item not claimed yet on the caller, then waits for those in progress.
+  void finish();
+  /// Wakes a sleeping helper (an empty job) so that it is polling when the next job comes;
+  /// returns at once.
+  void wake() { publish(0, nullptr, nullptr); }
+  /// All items through the caller and the helper; returns when all are done.
+  template <class F>
+  void forEach(int n, F& f) {
+    begin(n, f);
+    finish();
+  }
 
  private:
-  void start(void (*fn)(void*), void* ctx);
+  // state_ = generation (24 bits) | item count (20 bits) | next unclaimed item (20 bits)
+  static constexpr int kBits = 20;
+  static constexpr std::uint64_t kMask = (std::uint64_t{1} << kBits) - 1;
+  void publish(int n, void (*fn)(void*, int), void* ctx);
+  int claim(std::uint64_t gen, int only = -1);
   void loop(int worker_index);
 
+  std::atomic<std::uint64_t> state_{0};
+  std::atomic<int> done_{0};
+  void (*fn_)(void*, int) = nullptr;
+  void* ctx_ = nullptr;
+  std::uint64_t gen_ = 0;  // the caller's current generation
+  int n_ = 0;
   std::mutex m_;
   std::condition_variable cv_;
-  void (*fn_)(void*) = nullptr;
-  void* ctx_ = nullptr;
-  std::atomic<unsigned> posted_{0};  // tasks handed over
-  std::atomic<unsigned> done_{0};    // tasks finished
   std::atomic<bool> sleeping_{false};
-  bool stop_ = false;
+  std::atomic<bool> stop_{false};
   std::thread th_;
 };
 

@@ -98,10 +98,7 @@ struct RiccatiIpmSolver::Impl {
     VectorXd b;              // dynamics defect
     VectorXd sig, coef, rg;  // per inequality row
     VectorXd tx;             // nx scratch
-    MatrixXd PBA;            // nx x nv
-    MatrixXd Lp;             // Cholesky factor of P_{k+1}
     VectorXd hg;             // gradient of the stage problem
-    MatrixXd Ha;             // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
     RowMatrix E;             // constraint rows m_max x (nv+1) (row operations: row-major)
     RowMatrix L;             // row operations m_max x m_max
     std::vector<int> perm;   // permuted u position -> original u index
@@ -109,9 +106,7 @@ struct RiccatiIpmSolver::Impl {
     double inconsistency = 0.0;
     std::vector<int> pidx;  // permuted position -> original index in [u; x; 1]
     MatrixXd Wt;            // (nv+1) x nu: u1 = Wt' [u2; x; 1] (first rho columns)
-    MatrixXd Zt;            // (nv+1) x nu: Z' (first rho columns)
     MatrixXd Hp1t;          // (nv+1) x nu: permuted rows [0, rho) of Ha, transposed
-    MatrixXd Hr;            // reduced (nv+1)^2, lower triangle
     MatrixXd Kt;            // (nx+1) x nu: u2 = Kt' [x; 1] (first nz columns)
     MatrixXd P;
     VectorXd p;
@@ -129,8 +124,19 @@ struct RiccatiIpmSolver::Impl {
     // structural non-zeros of [B A] (column-compressed) when sparse products pay off
     bool sparse_ba = false;
     std::vector<int> ba_colptr, ba_row;
-    MatrixXd PBAt;  // (P BA)' (nv x nx), sparse path
   };
+
+  // Matrices the backward recursion needs only while it works on one stage: one set for all
+  // stages, so that they stay in the cache (per-stage copies made the recursion's working set
+  // ~2 MB at N = 25).
+  struct RecursionScratch {
+    MatrixXd PBA;   // P BA (nx x nv)
+    MatrixXd PBAt;  // (P BA)' (nv x nx), sparse path
+    MatrixXd Lp;    // Cholesky factor of P_{k+1}
+    MatrixXd Ha;    // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
+    MatrixXd Zt;    // (nv+1) x nu: Z' (first rho columns)
+    MatrixXd Hr;    // reduced (nv+1)^2, lower triangle
+  } rs;
 
   OcpProblem& prob;
   Options opt;
@@ -156,7 +162,6 @@ struct RiccatiIpmSolver::Impl {
   std::unique_ptr<HelperThread> helper;
   std::unique_ptr<std::atomic<int>[]> ready;  // per stage: 0 pending, 1 condensed, 2 failed
   struct LookAhead {
-    std::atomic<int> next{-1};  // next stage to condense (claimed by fetch_sub / CAS)
     std::atomic<bool> failed{false};
     double mu = 0.0;
     bool exact = false;
@@ -218,18 +223,13 @@ struct RiccatiIpmSolver::Impl {
       w.coef = VectorXd::Zero(w.ni_max);
       w.rg = VectorXd::Zero(w.ni_max);
       w.tx = VectorXd::Zero(nx);
-      w.PBA = MatrixXd::Zero(nx, w.nv);
-      w.Lp = MatrixXd::Zero(nx, nx);
       w.hg = VectorXd::Zero(w.nv);
-      w.Ha = MatrixXd::Zero(w.nv + 1, w.nv + 1);
       w.E = RowMatrix::Zero(std::max(w.m_max, 1), w.nv + 1);
       w.L = RowMatrix::Zero(std::max(w.m_max, 1), std::max(w.m_max, 1));
       w.perm.assign(std::max(w.nu, 1), 0);
       w.pidx.assign(w.nv + 1, 0);
       w.Wt = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
-      w.Zt = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
       w.Hp1t = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
-      w.Hr = MatrixXd::Zero(w.nv + 1, w.nv + 1);
       w.Kt = MatrixXd::Zero(nx + 1, std::max(w.nu, 1));
       w.P = MatrixXd::Zero(nx, nx);
       w.p = VectorXd::Zero(nx);
@@ -246,6 +246,15 @@ struct RiccatiIpmSolver::Impl {
       w.etat = VectorXd::Zero(std::max(w.m_max, 1));
       w.gv = VectorXd::Zero(std::max(w.nu, 1));
       w.nuv = VectorXd::Zero(nx);
+    }
+    {
+      const int nv = nu + nx;
+      rs.PBA = MatrixXd::Zero(nx, nv);
+      rs.PBAt = MatrixXd::Zero(nv, nx);
+      rs.Lp = MatrixXd::Zero(nx, nx);
+      rs.Ha = MatrixXd::Zero(nv + 1, nv + 1);
+      rs.Zt = MatrixXd::Zero(nv + 1, std::max(nu, 1));
+      rs.Hr = MatrixXd::Zero(nv + 1, nv + 1);
     }
     filter.assign(256, {0.0, 0.0});
     sol.resize(p);
@@ -274,7 +283,6 @@ struct RiccatiIpmSolver::Impl {
           if (j < nu ? pb(i, j) : pa(i, j - nu)) w.ba_row.push_back(i);
         w.ba_colptr[j + 1] = static_cast<int>(w.ba_row.size());
       }
-      w.PBAt = MatrixXd::Zero(w.nv, nx);
     }
   }
 
@@ -332,17 +340,13 @@ struct RiccatiIpmSolver::Impl {
     const auto t0 = Clock::now();
     bool ok;
     if (helper) {
-      // the helper takes the upper half of the stages (the cost per stage is about uniform)
-      const int split = (N + 1) / 2;
-      bool ok_helper = true;
-      auto task = [&] {
-        for (int k = split; k <= N && ok_helper; ++k) ok_helper = evaluateStage(vs, es, jac, k);
+      std::atomic<bool> failed{false};
+      auto item = [&](int k) {
+        if (!failed.load(std::memory_order_relaxed) && !evaluateStage(vs, es, jac, k))
+          failed.store(true, std::memory_order_relaxed);
       };
-      helper->run(task);
-      ok = true;
-      for (int k = 0; k < split && ok; ++k) ok = evaluateStage(vs, es, jac, k);
-      helper->wait();
-      ok = ok && ok_helper;
+      helper->forEach(N + 1, item);
+      ok = !failed.load();
     } else {
       ok = true;
       for (int k = 0; k <= N && ok; ++k) ok = evaluateStage(vs, es, jac, k);
@@ -601,13 +605,16 @@ struct RiccatiIpmSolver::Impl {
       const int nv = w.nv;
       // Ha = [H + BA' P BA, h + BA'(P b + p); ., 0]
       // (lower triangles only; P = L L' makes BA' P BA a symmetric rank-nx update)
-      auto Hbar = w.Ha.topLeftCorner(nv, nv);
-      Hbar.triangularView<Eigen::Lower>() = w.H;
-      Hbar.diagonal().array() += delta;
+      auto Hbar = rs.Ha.topLeftCorner(nv, nv);
+      // column copies of the lower triangle (Eigen's triangular assignment goes entry by entry)
+      for (int j = 0; j < nv; ++j) {
+        std::copy_n(&w.H(j, j), nv - j, &rs.Ha(j, j));
+        rs.Ha(j, j) += delta;
+      }
       bool chol = false;
       if (kCholeskyProduct && !w.sparse_ba) {
-        w.Lp = wn.P;
-        Eigen::Ref<MatrixXd> Lr(w.Lp);
+        rs.Lp = wn.P;
+        Eigen::Ref<MatrixXd> Lr(rs.Lp);
         Eigen::LLT<Eigen::Ref<MatrixXd>> lltp(Lr);
         chol = lltp.info() == Eigen::Success;
       }
@@ -619,7 +626,7 @@ struct RiccatiIpmSolver::Impl {
         double* ca = w.mcoef.data();
         const double** pa = w.mptr.data();
         for (int j = 0; j < nv; ++j) {
-          double* col = &w.PBA(0, j);
+          double* col = &rs.PBA(0, j);
           std::fill(col, col + nx, 0.0);
           const int m = cp[j + 1] - cp[j];
           for (int t = 0; t < m; ++t) {
@@ -628,14 +635,18 @@ struct RiccatiIpmSolver::Impl {
           }
           multiAxpy(nx, m, ca, pa, col);
         }
-        w.PBAt = w.PBA.transpose();
+        // (a plain loop: Eigen's transposed copy of a dynamic block is several times slower)
+        for (int j = 0; j < nv; ++j) {
+          const double* src = &rs.PBA(0, j);
+          for (int i = 0; i < nx; ++i) rs.PBAt(j, i) = src[i];
+        }
         for (int j = 0; j < nv; ++j) {
           const int m = cp[j + 1] - cp[j];
           for (int t = 0; t < m; ++t) {
             ca[t] = e.BA(ri[cp[j] + t], j);
-            pa[t] = &w.PBAt(j, ri[cp[j] + t]);
+            pa[t] = &rs.PBAt(j, ri[cp[j] + t]);
           }
-          multiAxpy(nv - j, m, ca, pa, &w.Ha(j, j));
+          multiAxpy(nv - j, m, ca, pa, &rs.Ha(j, j));
         }
         w.tx = wn.p;
         w.tx.noalias() += wn.P * w.b;
@@ -647,19 +658,19 @@ struct RiccatiIpmSolver::Impl {
       } else {
         w.hg.noalias() += e.BA.transpose() * wn.p;
         if (chol) {
-          w.PBA.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * e.BA;
-          Hbar.selfadjointView<Eigen::Lower>().rankUpdate(w.PBA.transpose());
-          w.tx.noalias() = w.Lp.triangularView<Eigen::Lower>().transpose() * w.b;
-          w.hg.noalias() += w.PBA.transpose() * w.tx;
+          rs.PBA.noalias() = rs.Lp.triangularView<Eigen::Lower>().transpose() * e.BA;
+          Hbar.selfadjointView<Eigen::Lower>().rankUpdate(rs.PBA.transpose());
+          w.tx.noalias() = rs.Lp.triangularView<Eigen::Lower>().transpose() * w.b;
+          w.hg.noalias() += rs.PBA.transpose() * w.tx;
         } else {  // plain products (AVX builds, or P only semidefinite)
-          w.PBA.noalias() = wn.P * e.BA;
-          Hbar.noalias() += e.BA.transpose() * w.PBA;
+          rs.PBA.noalias() = wn.P * e.BA;
+          Hbar.noalias() += e.BA.transpose() * rs.PBA;
           w.tx.noalias() = wn.P * w.b;
           w.hg.noalias() += e.BA.transpose() * w.tx;
         }
       }
-      w.Ha.row(nv).head(nv) = w.hg.transpose();
-      w.Ha(nv, nv) = 0.0;
+      rs.Ha.row(nv).head(nv) = w.hg.transpose();
+      rs.Ha(nv, nv) = 0.0;
       // E = [C c; Gp' BA, Gp' b + gp]
       w.m_next = wn.mk;
       w.m = w.nc + wn.mk;
@@ -723,24 +734,24 @@ struct RiccatiIpmSolver::Impl {
       const int rho = w.rho, n2 = na - rho, nz = nu - rho;
       int* pidx = w.pidx.data();
       for (int i = 0; i < na; ++i) pidx[i] = i < nu ? w.perm[i] : i;
-      auto ha = [&](int i, int j) { return i >= j ? w.Ha(i, j) : w.Ha(j, i); };
-      auto Hr = w.Hr.topLeftCorner(n2, n2);
+      auto ha = [&](int i, int j) { return i >= j ? rs.Ha(i, j) : rs.Ha(j, i); };
+      auto Hr = rs.Hr.topLeftCorner(n2, n2);
       // gather the lower triangle of Hp22; the x and 1 rows/columns are not permuted
       for (int j = 0; j < n2; ++j) {
         const int pj = pidx[rho + j];
         if (rho + j >= nu) {
-          Hr.col(j).tail(n2 - j) = w.Ha.col(pj).tail(n2 - j);
+          Hr.col(j).tail(n2 - j) = rs.Ha.col(pj).tail(n2 - j);
         } else {
           // u2 rows permuted, the x and 1 rows (below the diagonal of column pj) are not
           for (int i = j; i < nz; ++i) Hr(i, j) = ha(pidx[rho + i], pj);
-          Hr.col(j).tail(na - nu) = w.Ha.col(pj).tail(na - nu);
+          Hr.col(j).tail(na - nu) = rs.Ha.col(pj).tail(na - nu);
         }
       }
       if (rho > 0) {
         // Hp1t = (rows [0, rho) of Hp)', W' by back substitution on U11 = E[0:rho, 0:rho]
         for (int t = 0; t < rho; ++t) {
           for (int i = 0; i < nu; ++i) w.Hp1t(i, t) = ha(pidx[i], pidx[t]);
-          w.Hp1t.col(t).tail(na - nu) = w.Ha.col(pidx[t]).tail(na - nu);
+          w.Hp1t.col(t).tail(na - nu) = rs.Ha.col(pidx[t]).tail(na - nu);
         }
         double* ca = w.mcoef.data();
         const double** pa = w.mptr.data();
@@ -753,29 +764,29 @@ struct RiccatiIpmSolver::Impl {
           for (int i = 0; i < n2; ++i) wt[i] *= inv;
         }
         for (int t = 0; t < rho; ++t) {
-          double* zt = &w.Zt(0, t);
+          double* zt = &rs.Zt(0, t);
           std::copy_n(&w.Hp1t(rho, t), n2, zt);
           for (int r = 0; r < rho; ++r) ca[r] = 0.5 * w.Hp1t(r, t), pa[r] = &w.Wt(0, r);
           multiAxpy(n2, rho, ca, pa, zt);
         }
         for (int j = 0; j < n2; ++j) {
           for (int t = 0; t < rho; ++t) {
-            ca[2 * t] = w.Wt(j, t), pa[2 * t] = &w.Zt(j, t);
-            ca[2 * t + 1] = w.Zt(j, t), pa[2 * t + 1] = &w.Wt(j, t);
+            ca[2 * t] = w.Wt(j, t), pa[2 * t] = &rs.Zt(j, t);
+            ca[2 * t + 1] = rs.Zt(j, t), pa[2 * t + 1] = &w.Wt(j, t);
           }
-          multiAxpy(n2 - j, 2 * rho, ca, pa, &w.Hr(j, j));
+          multiAxpy(n2 - j, 2 * rho, ca, pa, &rs.Hr(j, j));
         }
       }
       // Riccati step on the free inputs u2: Ruu = L L', V' = Hr[u2 rows..]' L^-T,
       // P = Qxx - Vx' Vx, p = q - Vx' v1, K' = -V' L^-1
       MatrixXd& P = w.P;
       if (nz > 0) {
-        Eigen::Ref<MatrixXd> Ruu = w.Hr.topLeftCorner(nz, nz);
+        Eigen::Ref<MatrixXd> Ruu = rs.Hr.topLeftCorner(nz, nz);
         Eigen::LLT<Eigen::Ref<MatrixXd>> llt(Ruu);
         if (llt.info() != Eigen::Success) return false;
-        const auto Lr = w.Hr.topLeftCorner(nz, nz);
+        const auto Lr = rs.Hr.topLeftCorner(nz, nz);
         // V' = rows [nz, n2) x columns [0, nz) of Hr ((nx+1) x nz), overwritten in place
-        auto Vt = [&](int i, int t) -> double& { return w.Hr(nz + i, t); };
+        auto Vt = [&](int i, int t) -> double& { return rs.Hr(nz + i, t); };
         double* ca = w.mcoef.data();
         const double** pa = w.mptr.data();
         for (int t = 0; t < nz; ++t) {
@@ -787,12 +798,12 @@ struct RiccatiIpmSolver::Impl {
         }
         for (int j = 0; j < nx; ++j) {
           double* pc = &P(j, j);
-          std::copy_n(&w.Hr(nz + j, nz + j), nx - j, pc);
+          std::copy_n(&rs.Hr(nz + j, nz + j), nx - j, pc);
           for (int t = 0; t < nz; ++t) ca[t] = -Vt(j, t), pa[t] = &Vt(j, t);
           multiAxpy(nx - j, nz, ca, pa, pc);
         }
         for (int i = 0; i < nx; ++i) {
-          double acc = w.Hr(nz + nx, nz + i);
+          double acc = rs.Hr(nz + nx, nz + i);
           for (int t = 0; t < nz; ++t) acc -= Vt(i, t) * Vt(nx, t);
           w.p[i] = acc;
         }
@@ -806,8 +817,8 @@ struct RiccatiIpmSolver::Impl {
           for (int i = 0; i <= nx; ++i) kt[i] *= inv;
         }
       } else {
-        for (int j = 0; j < nx; ++j) P.col(j).tail(nx - j) = w.Hr.col(j).segment(j, nx - j);
-        for (int i = 0; i < nx; ++i) w.p[i] = w.Hr(nx, i);
+        for (int j = 0; j < nx; ++j) P.col(j).tail(nx - j) = rs.Hr.col(j).segment(j, nx - j);
+        for (int i = 0; i < nx; ++i) w.p[i] = rs.Hr(nx, i);
       }
       for (int j = 1; j < nx; ++j)
         for (int i = 0; i < j; ++i) P(i, j) = P(j, i);
@@ -829,23 +840,19 @@ struct RiccatiIpmSolver::Impl {
     // the other core's cache)
     if (helper && exact && prob.model().hasConstraintHessian()) {
       for (int k = 0; k <= N; ++k) ready[k].store(0, std::memory_order_relaxed);
-      la.next.store(N, std::memory_order_relaxed);
       la.failed.store(false, std::memory_order_relaxed);
       la.mu = mu_;
       la.exact = exact;
-      double hess_helper = 0.0;
-      auto task = [&] {
-        for (int k; (k = la.next.fetch_sub(1, std::memory_order_acq_rel)) >= 0;)
-          condenseClaimed(k, hess_helper);
-      };
-      helper->run(task);
+      double hess_s[2] = {0.0, 0.0};  // curvature time on this thread / on the helper
+      auto item = [&](int i) { condenseClaimed(N - i, hess_s[currentStageWorker() == 0 ? 0 : 1]); };
+      helper->begin(N + 1, item);  // item i = stage N - i
       la.active = true;
       ok = backward(0.0);
       la.active = false;
-      helper->wait();
+      helper->finish();
       ok = ok || (!la.failed.load() && factoriseRegularised());
-      // the curvature ran beside the recursion: the helper's time is added, not subtracted
-      st.hessian_time_s += hess_helper;
+      // the curvature ran beside the recursion: its time is reported, not subtracted
+      st.hessian_time_s += hess_s[0] + hess_s[1];
       st.newton_time_s += seconds(t0, Clock::now());
     } else {
       ok = condense(mu_, exact) && factorise();
@@ -853,22 +860,23 @@ struct RiccatiIpmSolver::Impl {
     }
     return ok;
   }
-  // Look-ahead condensation: condense stage k (claimed from la.next) and publish its flag.
+  // Look-ahead condensation: condense stage k (claimed by this thread) and publish its flag.
   void condenseClaimed(int k, double& hess_s) {
     const bool okk =
         !la.failed.load(std::memory_order_relaxed) && condenseStage(k, la.mu, la.exact, hess_s);
     if (!okk) la.failed.store(true, std::memory_order_relaxed);
     ready[k].store(okk ? 1 : 2, std::memory_order_release);
   }
-  // The recursion's wait for stage k's condensed system: claims and condenses it here when the
-  // helper has not got to it. False when a condensation failed.
+  // The recursion's wait for stage k's condensed system: condenses it here when the helper has
+  // not claimed it yet. False when a condensation failed.
   bool stageCondensed(int k) {
-    int expected = k;
-    if (ready[k].load(std::memory_order_acquire) == 0 &&
-        la.next.compare_exchange_strong(expected, k - 1, std::memory_order_acq_rel))
+    if (helper->claimIf(N - k)) {
       condenseClaimed(k, st.hessian_time_s);
+      helper->complete();
+    }
     return awaitFlag(ready[k]) == 1;
   }
+
   void newtonStep(const Eigen::Ref<const VectorXd>& dx0) {
     const auto t0 = Clock::now();
     forward(dx0);
@@ -1163,6 +1171,7 @@ struct RiccatiIpmSolver::Impl {
   // -------------------------------------------------------------------------------------
   SolverStatus solve() {
     const auto t0 = Clock::now();
+    if (helper) helper->wake();  // waking takes tens of microseconds: start it now
     st = SolverStats{};
     nreg = 0;
     prepared = false;
@@ -1345,6 +1354,7 @@ struct RiccatiIpmSolver::Impl {
   // -------------------------------------------------------------------------------------
   SolverStatus prepare() {
     const auto t0 = Clock::now();
+    if (helper) helper->wake();
     prepared = false;
     st = SolverStats{};
     if (prob.check() != ProblemCheck::Ok) return invalid();
