@@ -454,6 +454,13 @@ struct RiccatiIpmSolver::Impl {
       if (w.nc > 0) w.dwr.noalias() += e.C.topRows(w.nc).transpose() * v.mu.head(w.nc);
       if (w.ng > 0) w.dwr.noalias() += e.G.topRows(w.ng).transpose() * v.z.head(w.ng);
       for (int j = 0; j < w.nb; ++j) w.dwr[w.bidx[j]] += w.bsgn[j] * v.z[w.ng + j];
+      if (k == 0) {
+        // lam_0, the multiplier of x_0 = x0, appears in no other equation: take the value that
+        // makes the x_0-gradient vanish (the primal iterate and the other multipliers are
+        // unchanged; the Newton step's lam_0 is only accurate to first order)
+        cur[0].lam += w.dwr.tail(nx);
+        w.dwr.tail(nx).setZero();
+      }
       if (opt.print_level > 1 && w.dwr.lpNorm<Eigen::Infinity>() > dual) {
         Eigen::Index im;
         w.dwr.cwiseAbs().maxCoeff(&im);
@@ -503,7 +510,7 @@ struct RiccatiIpmSolver::Impl {
                                   w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu));
       hess_s += seconds(th, Clock::now());
       if (!ok) return false;
-      if (!w.H.allFinite()) return false;
+      if (!std::isfinite(w.H.sum())) return false;  // (Eigen's allFinite() is a scalar loop)
     }
     w.h = e.gradf;
     const int n = ni(k);
