@@ -87,7 +87,7 @@ struct RiccatiIpmSolver::Impl {
     std::vector<int> bidx;     // bound rows: index into w = [u; x]
     std::vector<double> bsgn;  // +1: w - v <= 0 (upper), -1: v - w <= 0 (lower)
     std::vector<double> bval;
-    MatrixXd Hcost;  // constant cost Hessian [u; x] order
+    VectorXd hdiag;  // diagonal of the cost Hessian [u; x] order (all of it when hcost_diagonal)
     VectorXd wref;   // [u_ref; x_ref]
     VectorXd lin;    // [r; q]
     VectorXd dwr;    // scratch nv
@@ -211,7 +211,7 @@ struct RiccatiIpmSolver::Impl {
       w.gnz.assign(w.nv, 0);
       w.mcoef.assign(std::max(w.nv, 2 * w.nu) + 1, 0.0);
       w.mptr.assign(std::max(w.nv, 2 * w.nu) + 1, nullptr);
-      w.Hcost = MatrixXd::Zero(w.nv, w.nv);
+      w.hdiag = VectorXd::Zero(w.nv);
       w.wref = VectorXd::Zero(w.nv);
       w.lin = VectorXd::Zero(w.nv);
       w.dwr = VectorXd::Zero(w.nv);
@@ -315,16 +315,17 @@ struct RiccatiIpmSolver::Impl {
         }
       }
       const StageCost& c = prob.cost[k];
-      w.Hcost.topLeftCorner(w.nu, w.nu) = c.R;
-      w.Hcost.bottomRightCorner(nx, nx) = c.Q;
-      w.Hcost.bottomLeftCorner(nx, w.nu) = c.M;
-      w.Hcost.topRightCorner(w.nu, nx) = c.M.transpose();
+      // The cost Hessian [R M'; M Q] is read from prob.cost where needed (not copied here);
+      // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
+      w.hdiag.head(w.nu) = c.R.diagonal();
+      w.hdiag.tail(nx) = c.Q.diagonal();
+      w.hcost_diagonal = (c.R.array() != 0.0).count() == (c.R.diagonal().array() != 0.0).count() &&
+                         (c.Q.array() != 0.0).count() == (c.Q.diagonal().array() != 0.0).count() &&
+                         (w.nu == 0 || (c.M.array() == 0.0).all());
       w.wref.head(w.nu) = c.u_ref;
       w.wref.tail(nx) = c.x_ref;
       w.lin.head(w.nu) = c.r;
       w.lin.tail(nx) = c.q;
-      // diagonal iff the off-diagonal entries have no magnitude (one vectorised pass)
-      w.hcost_diagonal = w.Hcost.cwiseAbs().sum() == w.Hcost.diagonal().cwiseAbs().sum();
     }
     return true;
   }
@@ -381,10 +382,17 @@ struct RiccatiIpmSolver::Impl {
     w.dwr.head(w.nu) = v.u - w.wref.head(w.nu);
     w.dwr.tail(nx) = v.x - w.wref.tail(nx);
     VectorXd& hd = jac ? e.gradf : w.ctmp;
-    if (w.hcost_diagonal)
-      hd = w.Hcost.diagonal().cwiseProduct(w.dwr);
-    else
-      hd.noalias() = w.Hcost * w.dwr;
+    if (w.hcost_diagonal) {
+      hd = w.hdiag.cwiseProduct(w.dwr);
+    } else {
+      const StageCost& c = prob.cost[k];
+      hd.tail(nx).noalias() = c.Q * w.dwr.tail(nx);
+      if (w.nu > 0) {
+        hd.head(w.nu).noalias() = c.R * w.dwr.head(w.nu);
+        hd.head(w.nu).noalias() += c.M.transpose() * w.dwr.tail(nx);
+        hd.tail(nx).noalias() += c.M * w.dwr.head(w.nu);
+      }
+    }
     e.cost = 0.5 * w.dwr.dot(hd);
     if (jac) e.gradf += w.lin;
     e.cost += w.lin.head(w.nu).dot(v.u) + w.lin.tail(nx).dot(v.x);
@@ -500,7 +508,16 @@ struct RiccatiIpmSolver::Impl {
     Work& w = wk[k];
     const Eval& e = ev[k];
     const Vars& v = cur[k];
-    w.H = w.Hcost;
+    if (w.hcost_diagonal) {
+      w.H.setZero();
+      w.H.diagonal() = w.hdiag;
+    } else {
+      const StageCost& c = prob.cost[k];
+      w.H.topLeftCorner(w.nu, w.nu) = c.R;
+      w.H.bottomRightCorner(nx, nx) = c.Q;
+      w.H.bottomLeftCorner(nx, w.nu) = c.M;
+      w.H.topRightCorner(w.nu, nx) = c.M.transpose();
+    }
     if (exact) {
       // H is [u; x] ordered; the recursion reads its lower triangle only
       const auto th = Clock::now();
@@ -843,9 +860,7 @@ struct RiccatiIpmSolver::Impl {
     const auto t0 = Clock::now();
     const double hess0 = st.hessian_time_s;
     bool ok;
-    // (only with curvature: a Gauss-Newton condensation is cheaper than moving its result to
-    // the other core's cache)
-    if (helper && exact && prob.model().hasConstraintHessian()) {
+    if (helper) {
       for (int k = 0; k <= N; ++k) ready[k].store(0, std::memory_order_relaxed);
       la.failed.store(false, std::memory_order_relaxed);
       la.mu = mu_;
