@@ -60,6 +60,24 @@ TEST(OcpVsIpopt, MassChainTrbSizeSameOptimum) {
   compareSolvers(p, "chain N=25");
 }
 
+TEST(OcpVsIpopt, CrossWeightsAndDenseStateWeightSameOptimum) {
+  // non-diagonal Q and a state-input weight M (the Riccati IPM's non-diagonal cost path; Ipopt
+  // builds its Hessian from the same OcpProblem independently)
+  OcpProblem p = WheeledPlanarModel::makeProblem(30);
+  std::srand(7);
+  for (int k = 0; k <= p.N(); ++k) {
+    StageCost& c = p.cost[k];
+    const Eigen::MatrixXd E = 0.05 * Eigen::MatrixXd::Random(p.nx(), p.nx());
+    c.Q += E * E.transpose();  // stays positive definite
+    if (k < p.N()) {
+      // |M| small against sqrt(Q R) so that [Q M; M' R] stays positive definite
+      const double s = 0.1 * std::sqrt(c.Q.diagonal().minCoeff() * c.R.diagonal().minCoeff());
+      c.M = s * Eigen::MatrixXd::Random(p.nx(), p.nu()) / std::max(p.nx(), p.nu());
+    }
+  }
+  compareSolvers(p, "wheeled N=30, dense Q and M");
+}
+
 TEST(OcpVsIpopt, FactorySelectsBackend) {
   OcpProblem p = WheeledPlanarModel::makeProblem(20);
   auto a = makeOcpSolver(SolverBackend::RiccatiIpm, p);
