@@ -40,6 +40,21 @@ inline void axpy(int n, double a, const double* __restrict x, double* __restrict
 // once per four terms, which is what makes these short column updates arithmetic-bound.
 inline void multiAxpy(int n, int m, const double* a, const double* const* x, double* __restrict y) {
   int t = 0;
+  for (; t + 8 <= m; t += 8) {
+    const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
+    const double a4 = a[t + 4], a5 = a[t + 5], a6 = a[t + 6], a7 = a[t + 7];
+    const double* __restrict x0 = x[t];
+    const double* __restrict x1 = x[t + 1];
+    const double* __restrict x2 = x[t + 2];
+    const double* __restrict x3 = x[t + 3];
+    const double* __restrict x4 = x[t + 4];
+    const double* __restrict x5 = x[t + 5];
+    const double* __restrict x6 = x[t + 6];
+    const double* __restrict x7 = x[t + 7];
+    for (int i = 0; i < n; ++i)
+      y[i] += ((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
+              ((a4 * x4[i] + a5 * x5[i]) + (a6 * x6[i] + a7 * x7[i]));
+  }
   for (; t + 4 <= m; t += 4) {
     const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
     const double* __restrict x0 = x[t];
@@ -288,7 +303,9 @@ struct RiccatiIpmSolver::Impl {
 
   // ---------------------------------------------------------------------------------------
   // Per-solve setup: active sizes, bound rows, cost Hessian. Returns false on a size problem.
-  bool setup() {
+  // with_cost = false: only the sizes and bound rows (what setInitialGuess() needs to place the
+  // bound multipliers); solve() / prepare() run the whole setup anyway.
+  bool setup(bool with_cost = true) {
     StageModel& model = prob.model();
     for (int k = 0; k <= N; ++k) {
       Work& w = wk[k];
@@ -314,6 +331,7 @@ struct RiccatiIpmSolver::Impl {
           if (prob.x_ub[k][i] < kInf) addBound(w.nu + i, 1.0, prob.x_ub[k][i]);
         }
       }
+      if (!with_cost) continue;
       const StageCost& c = prob.cost[k];
       // The cost Hessian [R M'; M Q] is read from prob.cost where needed (not copied here);
       // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
@@ -334,6 +352,35 @@ struct RiccatiIpmSolver::Impl {
 
   double wval(const Vars& v, int k, int idx) const {
     return idx < wk[k].nu ? v.u[idx] : v.x[idx - wk[k].nu];
+  }
+
+  // y += [B A]' v (nv) and y += B du + A dx (nx), over BA's structural non-zeros when sparse.
+  void addBAtransposeTimes(const Work& w, const Eval& e, const VectorXd& v, VectorXd& y) const {
+    if (!w.sparse_ba) {
+      y.noalias() += e.BA.transpose() * v;
+      return;
+    }
+    const int* cp = w.ba_colptr.data();
+    const int* ri = w.ba_row.data();
+    for (int j = 0; j < w.nv; ++j) {
+      double acc = 0.0;
+      for (int t = cp[j]; t < cp[j + 1]; ++t) acc += e.BA(ri[t], j) * v[ri[t]];
+      y[j] += acc;
+    }
+  }
+  void addBATimes(const Work& w, const Eval& e, const VectorXd& du, const VectorXd& dx,
+                  VectorXd& y) const {
+    if (!w.sparse_ba) {
+      y.noalias() += e.BA.leftCols(nu) * du;
+      y.noalias() += e.BA.rightCols(nx) * dx;
+      return;
+    }
+    const int* cp = w.ba_colptr.data();
+    const int* ri = w.ba_row.data();
+    for (int j = 0; j < w.nv; ++j) {
+      const double s = j < nu ? du[j] : dx[j - nu];
+      for (int t = cp[j]; t < cp[j + 1]; ++t) y[ri[t]] += e.BA(ri[t], j) * s;
+    }
   }
 
   // Evaluates all functions at v into e (with Jacobians and cost gradient if jac).
@@ -410,6 +457,24 @@ struct RiccatiIpmSolver::Impl {
            opt.bound_relax * std::max(1.0, std::abs(w.bval[j]));
   }
 
+  // sum_i log s[i] with one log per eight slacks (the log of their product; eight logs when the
+  // product leaves [1e-300, 1e300] or is NaN): the logs were most of a merit evaluation's cost
+  static double sumLog(const double* s, int n) {
+    double sum = 0.0;
+    int i = 0;
+    for (; i + 8 <= n; i += 8) {
+      const double p = ((s[i] * s[i + 1]) * (s[i + 2] * s[i + 3])) *
+                       ((s[i + 4] * s[i + 5]) * (s[i + 6] * s[i + 7]));
+      sum += (p > 1e-300 && p < 1e300)
+                 ? std::log(p)
+                 : std::log(s[i]) + std::log(s[i + 1]) + std::log(s[i + 2]) + std::log(s[i + 3]) +
+                       std::log(s[i + 4]) + std::log(s[i + 5]) + std::log(s[i + 6]) +
+                       std::log(s[i + 7]);
+    }
+    for (; i < n; ++i) sum += std::log(s[i]);
+    return sum;
+  }
+
   // Constraint violation (l1) and barrier objective.
   void meritValues(const std::vector<Vars>& v, const std::vector<Eval>& es, double mu_,
                    double& theta, double& phi, double& cost) const {
@@ -423,10 +488,9 @@ struct RiccatiIpmSolver::Impl {
       cost += e.cost;
       if (k < N) theta += (e.f - v[k + 1].x).lpNorm<1>();
       if (w.nc > 0) theta += e.c.head(w.nc).lpNorm<1>();
-      for (int i = 0; i < ni(k); ++i) {
-        theta += std::abs(ineqValue(vk, e, k, i) + vk.s[i]);
-        phi -= std::log(vk.s[i]);
-      }
+      const int n = ni(k);
+      for (int i = 0; i < n; ++i) theta += std::abs(ineqValue(vk, e, k, i) + vk.s[i]);
+      phi -= sumLog(vk.s.data(), n);
     }
     phi = cost + mu_ * phi;
   }
@@ -457,7 +521,7 @@ struct RiccatiIpmSolver::Impl {
       }
       // Lagrangian gradient in [u; x]
       w.dwr = e.gradf;
-      if (k < N) w.dwr.noalias() += e.BA.transpose() * cur[k + 1].lam;
+      if (k < N) addBAtransposeTimes(w, e, cur[k + 1].lam, w.dwr);
       w.dwr.tail(nx) -= v.lam;
       if (w.nc > 0) w.dwr.noalias() += e.C.topRows(w.nc).transpose() * v.mu.head(w.nc);
       if (w.ng > 0) w.dwr.noalias() += e.G.topRows(w.ng).transpose() * v.z.head(w.ng);
@@ -674,11 +738,7 @@ struct RiccatiIpmSolver::Impl {
         }
         w.tx = wn.p;
         w.tx.noalias() += wn.P * w.b;
-        for (int j = 0; j < nv; ++j) {
-          double acc = 0.0;
-          for (int t = cp[j]; t < cp[j + 1]; ++t) acc += e.BA(ri[t], j) * w.tx[ri[t]];
-          w.hg[j] += acc;
-        }
+        addBAtransposeTimes(w, e, w.tx, w.hg);
       } else {
         w.hg.noalias() += e.BA.transpose() * wn.p;
         if (chol) {
@@ -961,8 +1021,7 @@ struct RiccatiIpmSolver::Impl {
       }
       // state propagation and dynamics multiplier
       wn.dx = w.b;
-      wn.dx.noalias() += ev[k].BA.leftCols(nu) * w.du;
-      wn.dx.noalias() += ev[k].BA.rightCols(nx) * w.dx;
+      addBATimes(w, ev[k], w.du, w.dx, wn.dx);
       wn.lamN = wn.p;
       wn.lamN.noalias() += wn.P * wn.dx;
       if (wn.mk > 0) wn.lamN.noalias() += wn.Gp.topRows(wn.mk).transpose() * wn.nuv.head(wn.mk);
@@ -1501,7 +1560,7 @@ struct RiccatiIpmSolver::Impl {
     bool duals = static_cast<int>(g.lam.size()) == N + 1 &&
                  static_cast<int>(g.mu.size()) == N + 1 && static_cast<int>(g.z.size()) == N + 1;
     if (duals) {
-      setup();
+      setup(false);
       for (int k = 0; k <= N && duals; ++k)
         duals = g.lam[k].size() == nx && g.mu[k].size() == cur[k].mu.size() &&
                 g.z[k].size() == wk[k].ng_max;
