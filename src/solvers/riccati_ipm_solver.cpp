@@ -139,6 +139,12 @@ struct RiccatiIpmSolver::Impl {
     // structural non-zeros of [B A] (column-compressed) when sparse products pay off
     bool sparse_ba = false;
     std::vector<int> ba_colptr, ba_row;
+    // per structural non-zero t (column-compressed order): its offset in BA's storage, its value
+    // (gathered once per recursion), and the columns it scales in P BA (P_{k+1}) and in
+    // BA' (P BA) ((P BA)') — fixed addresses, so the pointer lists are built once
+    std::vector<int> ba_lin;
+    std::vector<double> ba_val;
+    std::vector<const double*> ba_p, ba_pt;
   };
 
   // Matrices the backward recursion needs only while it works on one stage: one set for all
@@ -298,6 +304,17 @@ struct RiccatiIpmSolver::Impl {
           if (j < nu ? pb(i, j) : pa(i, j - nu)) w.ba_row.push_back(i);
         w.ba_colptr[j + 1] = static_cast<int>(w.ba_row.size());
       }
+      w.ba_lin.resize(nnz);
+      w.ba_val.assign(nnz, 0.0);
+      w.ba_p.resize(nnz);
+      w.ba_pt.resize(nnz);
+      for (int j = 0; j < w.nv; ++j)
+        for (int t = w.ba_colptr[j]; t < w.ba_colptr[j + 1]; ++t) {
+          const int r = w.ba_row[t];
+          w.ba_lin[t] = r + j * nx;
+          w.ba_p[t] = &wk[k + 1].P(0, r);
+          w.ba_pt[t] = &rs.PBAt(j, r);
+        }
     }
   }
 
@@ -710,32 +727,31 @@ struct RiccatiIpmSolver::Impl {
       if (w.sparse_ba) {
         // BA' P BA and BA'(P b + p) over the structural non-zeros of BA (contiguous axpys)
         const int* cp = w.ba_colptr.data();
-        const int* ri = w.ba_row.data();
-        double* ca = w.mcoef.data();
-        const double** pa = w.mptr.data();
+        const int nnz = cp[nv];
+        double* val = w.ba_val.data();
+        const double* ba = e.BA.data();
+        for (int t = 0; t < nnz; ++t) val[t] = ba[w.ba_lin[t]];
         for (int j = 0; j < nv; ++j) {
           double* col = &rs.PBA(0, j);
           std::fill(col, col + nx, 0.0);
-          const int m = cp[j + 1] - cp[j];
-          for (int t = 0; t < m; ++t) {
-            ca[t] = e.BA(ri[cp[j] + t], j);
-            pa[t] = &wn.P(0, ri[cp[j] + t]);
+          multiAxpy(nx, cp[j + 1] - cp[j], val + cp[j], w.ba_p.data() + cp[j], col);
+        }
+        // (P BA)' in blocks of four columns: four strided loads, one contiguous four-entry store
+        // (Eigen's transposed copy of a dynamic block goes entry by entry)
+        {
+          int j = 0;
+          for (; j + 4 <= nv; j += 4) {
+            const double* c0 = &rs.PBA(0, j);
+            for (int i = 0; i < nx; ++i) {
+              double* d = &rs.PBAt(j, i);
+              d[0] = c0[i], d[1] = c0[i + nx], d[2] = c0[i + 2 * nx], d[3] = c0[i + 3 * nx];
+            }
           }
-          multiAxpy(nx, m, ca, pa, col);
+          for (; j < nv; ++j)
+            for (int i = 0; i < nx; ++i) rs.PBAt(j, i) = rs.PBA(i, j);
         }
-        // (a plain loop: Eigen's transposed copy of a dynamic block is several times slower)
-        for (int j = 0; j < nv; ++j) {
-          const double* src = &rs.PBA(0, j);
-          for (int i = 0; i < nx; ++i) rs.PBAt(j, i) = src[i];
-        }
-        for (int j = 0; j < nv; ++j) {
-          const int m = cp[j + 1] - cp[j];
-          for (int t = 0; t < m; ++t) {
-            ca[t] = e.BA(ri[cp[j] + t], j);
-            pa[t] = &rs.PBAt(j, ri[cp[j] + t]);
-          }
-          multiAxpy(nv - j, m, ca, pa, &rs.Ha(j, j));
-        }
+        for (int j = 0; j < nv; ++j)
+          multiAxpy(nv - j, cp[j + 1] - cp[j], val + cp[j], w.ba_pt.data() + cp[j], &rs.Ha(j, j));
         w.tx = wn.p;
         w.tx.noalias() += wn.P * w.b;
         addBAtransposeTimes(w, e, w.tx, w.hg);
