@@ -36,41 +36,43 @@ inline void axpy(int n, double a, const double* __restrict x, double* __restrict
   for (int i = 0; i < n; ++i) y[i] += a * x[i];
 }
 
-// y[0, n) += sum_{t < m} a[t] x[t][0, n), four terms per pass over y: y is loaded and stored
-// once per four terms, which is what makes these short column updates arithmetic-bound.
-inline void multiAxpy(int n, int m, const double* a, const double* const* x, double* __restrict y) {
+// y[0, n) += sum_{t < m} a[t] x[t][off, off + n), up to eight terms per pass over y: y is loaded
+// and stored once per pass, which is what makes these short column updates arithmetic-bound.
+// (`off` lets a caller walk down the columns x[t] without rebuilding the pointer list.)
+inline void multiAxpy(int n, int m, const double* a, const double* const* x, double* __restrict y,
+                      int off = 0) {
   int t = 0;
   for (; t + 8 <= m; t += 8) {
     const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
     const double a4 = a[t + 4], a5 = a[t + 5], a6 = a[t + 6], a7 = a[t + 7];
-    const double* __restrict x0 = x[t];
-    const double* __restrict x1 = x[t + 1];
-    const double* __restrict x2 = x[t + 2];
-    const double* __restrict x3 = x[t + 3];
-    const double* __restrict x4 = x[t + 4];
-    const double* __restrict x5 = x[t + 5];
-    const double* __restrict x6 = x[t + 6];
-    const double* __restrict x7 = x[t + 7];
+    const double* __restrict x0 = x[t] + off;
+    const double* __restrict x1 = x[t + 1] + off;
+    const double* __restrict x2 = x[t + 2] + off;
+    const double* __restrict x3 = x[t + 3] + off;
+    const double* __restrict x4 = x[t + 4] + off;
+    const double* __restrict x5 = x[t + 5] + off;
+    const double* __restrict x6 = x[t + 6] + off;
+    const double* __restrict x7 = x[t + 7] + off;
     for (int i = 0; i < n; ++i)
       y[i] += ((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
               ((a4 * x4[i] + a5 * x5[i]) + (a6 * x6[i] + a7 * x7[i]));
   }
   for (; t + 4 <= m; t += 4) {
     const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
-    const double* __restrict x0 = x[t];
-    const double* __restrict x1 = x[t + 1];
-    const double* __restrict x2 = x[t + 2];
-    const double* __restrict x3 = x[t + 3];
+    const double* __restrict x0 = x[t] + off;
+    const double* __restrict x1 = x[t + 1] + off;
+    const double* __restrict x2 = x[t + 2] + off;
+    const double* __restrict x3 = x[t + 3] + off;
     for (int i = 0; i < n; ++i) y[i] += (a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i]);
   }
   if (t + 2 <= m) {
     const double a0 = a[t], a1 = a[t + 1];
-    const double* __restrict x0 = x[t];
-    const double* __restrict x1 = x[t + 1];
+    const double* __restrict x0 = x[t] + off;
+    const double* __restrict x1 = x[t + 1] + off;
     for (int i = 0; i < n; ++i) y[i] += a0 * x0[i] + a1 * x1[i];
     t += 2;
   }
-  if (t < m) axpy(n, a[t], x[t], y);
+  if (t < m) axpy(n, a[t], x[t] + off, y);
 }
 
 double seconds(Clock::time_point a, Clock::time_point b) {
@@ -869,12 +871,10 @@ struct RiccatiIpmSolver::Impl {
           for (int r = 0; r < rho; ++r) ca[r] = 0.5 * w.Hp1t(r, t), pa[r] = &w.Wt(0, r);
           multiAxpy(n2, rho, ca, pa, zt);
         }
+        for (int t = 0; t < rho; ++t) pa[2 * t] = &rs.Zt(0, t), pa[2 * t + 1] = &w.Wt(0, t);
         for (int j = 0; j < n2; ++j) {
-          for (int t = 0; t < rho; ++t) {
-            ca[2 * t] = w.Wt(j, t), pa[2 * t] = &rs.Zt(j, t);
-            ca[2 * t + 1] = rs.Zt(j, t), pa[2 * t + 1] = &w.Wt(j, t);
-          }
-          multiAxpy(n2 - j, 2 * rho, ca, pa, &rs.Hr(j, j));
+          for (int t = 0; t < rho; ++t) ca[2 * t] = w.Wt(j, t), ca[2 * t + 1] = rs.Zt(j, t);
+          multiAxpy(n2 - j, 2 * rho, ca, pa, &rs.Hr(j, j), j);
         }
       }
       // Riccati step on the free inputs u2: Ruu = L L', V' = Hr[u2 rows..]' L^-T,
@@ -896,11 +896,12 @@ struct RiccatiIpmSolver::Impl {
           const double inv = 1.0 / Lr(t, t);
           for (int i = 0; i <= nx; ++i) vt[i] *= inv;
         }
+        for (int t = 0; t < nz; ++t) pa[t] = &Vt(0, t);
         for (int j = 0; j < nx; ++j) {
           double* pc = &P(j, j);
           std::copy_n(&rs.Hr(nz + j, nz + j), nx - j, pc);
-          for (int t = 0; t < nz; ++t) ca[t] = -Vt(j, t), pa[t] = &Vt(j, t);
-          multiAxpy(nx - j, nz, ca, pa, pc);
+          for (int t = 0; t < nz; ++t) ca[t] = -Vt(j, t);
+          multiAxpy(nx - j, nz, ca, pa, pc, j);
         }
         for (int i = 0; i < nx; ++i) {
           double acc = rs.Hr(nz + nx, nz + i);
