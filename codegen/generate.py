@@ -64,6 +64,21 @@ def model_functions(name):
     return inst, fns
 
 
+# Every model function is also compiled for x86-64-v3 (AVX2, FMA) and picked at load time in
+# builds that do not target AVX2 already: the straight-line scalar code gains from FMA
+# contraction (the Hessians ~30 % on the development Xeon).
+CLONES = [
+    "// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function",
+    "// multiversioning) where the build does not target AVX2 already.",
+    "#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)",
+    '#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))',
+    "#else",
+    "#define PEDI_GENERATED_CLONES",
+    "#endif",
+    "",
+]
+
+
 def write(path, lines):
     os.makedirs(os.path.dirname(path), exist_ok=True)
     with open(path, "w") as fh:
@@ -115,8 +130,9 @@ def main():
                 ""] + decl + [f"}}  // namespace {ns}"]
         write(os.path.join(inc, f"{name}.hpp"), hdr)
         cpp = banner(ns) + ["", f'#include "pedi/generated/{name}.hpp"', "", "#include <cmath>",
-                            "#include <cstring>", "", f"namespace {ns} {{", ""] + defs + [
-            f"}}  // namespace {ns}"]
+                            "#include <cstring>", ""] + CLONES + [f"namespace {ns} {{", ""] + [
+            ("PEDI_GENERATED_CLONES " + line) if line.startswith("void ") and line.endswith("{")
+            else line for line in defs] + [f"}}  // namespace {ns}"]
         ns_dir = ns.replace("::", "_")
         write(os.path.join(src, f"{name}.cpp") if ns == "pedi::generated"
               else os.path.join(src, f"{ns_dir}_{name}.cpp"), cpp)

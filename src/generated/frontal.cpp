@@ -6,9 +6,17 @@
 #include <cmath>
 #include <cstring>
 
+// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
+// multiversioning) where the build does not target AVX2 already.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
+#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define PEDI_GENERATED_CLONES
+#endif
+
 namespace pedi::generated {
 
-void frontal_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_GENERATED_CLONES void frontal_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -53,7 +61,7 @@ void frontal_qdd(const double* x, const double* u, const double* p, double* qdd)
   qdd[7] = t11;
 }
 
-void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_GENERATED_CLONES void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -148,7 +156,7 @@ void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, doubl
   qdd_u_nz[18] = t14;
 }
 
-void frontal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_GENERATED_CLONES void frontal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[6];
   double nz_u[19];
   frontal_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -160,7 +168,7 @@ void frontal_qdd_jac(const double* x, const double* u, const double* p, double* 
     qdd_u[frontal_qdd_u_cols[k] * 8 + frontal_qdd_u_rows[k]] = nz_u[k];
 }
 
-void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double p_5 = p[5];
   const double w_2 = w[2];
   (void)x;
@@ -179,7 +187,7 @@ void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, cons
   H_nz[7] = h2;
 }
 
-void frontal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void frontal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[8];
   frontal_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 625);
@@ -190,7 +198,7 @@ void frontal_qdd_hess(const double* x, const double* u, const double* p, const d
   }
 }
 
-void frontal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_GENERATED_CLONES void frontal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[8];
   frontal_qdd(x, u, p, qdd);
   for (int i = 0; i < 8; ++i) {
@@ -200,7 +208,7 @@ void frontal_step(const double* x, const double* u, const double* p, double dt, 
   }
 }
 
-void frontal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_GENERATED_CLONES void frontal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[8];
   double fx[6];
   double fu[19];

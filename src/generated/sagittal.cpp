@@ -6,9 +6,17 @@
 #include <cmath>
 #include <cstring>
 
+// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
+// multiversioning) where the build does not target AVX2 already.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
+#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define PEDI_GENERATED_CLONES
+#endif
+
 namespace pedi::generated {
 
-void sagittal_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_GENERATED_CLONES void sagittal_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -44,7 +52,7 @@ void sagittal_qdd(const double* x, const double* u, const double* p, double* qdd
   qdd[6] = t8;
 }
 
-void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_GENERATED_CLONES void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -112,7 +120,7 @@ void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, doub
   qdd_u_nz[12] = t10;
 }
 
-void sagittal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_GENERATED_CLONES void sagittal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[4];
   double nz_u[13];
   sagittal_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -124,7 +132,7 @@ void sagittal_qdd_jac(const double* x, const double* u, const double* p, double*
     qdd_u[sagittal_qdd_u_cols[k] * 7 + sagittal_qdd_u_rows[k]] = nz_u[k];
 }
 
-void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double p_6 = p[6];
   const double w_2 = w[2];
   (void)x;
@@ -139,7 +147,7 @@ void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, con
   H_nz[3] = h1;
 }
 
-void sagittal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void sagittal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[4];
   sagittal_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 400);
@@ -150,7 +158,7 @@ void sagittal_qdd_hess(const double* x, const double* u, const double* p, const 
   }
 }
 
-void sagittal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_GENERATED_CLONES void sagittal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[7];
   sagittal_qdd(x, u, p, qdd);
   for (int i = 0; i < 7; ++i) {
@@ -160,7 +168,7 @@ void sagittal_step(const double* x, const double* u, const double* p, double dt,
   }
 }
 
-void sagittal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_GENERATED_CLONES void sagittal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[7];
   double fx[4];
   double fu[13];

@@ -6,9 +6,17 @@
 #include <cmath>
 #include <cstring>
 
+// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
+// multiversioning) where the build does not target AVX2 already.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
+#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define PEDI_GENERATED_CLONES
+#endif
+
 namespace pedi::generated {
 
-void trb_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_GENERATED_CLONES void trb_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -190,7 +198,7 @@ void trb_qdd(const double* x, const double* u, const double* p, double* qdd) {
   qdd[13] = t119;
 }
 
-void trb_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_GENERATED_CLONES void trb_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -868,7 +876,7 @@ void trb_qdd_jac_nz(const double* x, const double* u, const double* p, double* q
   qdd_u_nz[49] = t519;
 }
 
-void trb_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_GENERATED_CLONES void trb_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[63];
   double nz_u[50];
   trb_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -880,7 +888,7 @@ void trb_qdd_jac(const double* x, const double* u, const double* p, double* qdd,
     qdd_u[trb_qdd_u_cols[k] * 14 + trb_qdd_u_rows[k]] = nz_u[k];
 }
 
-void trb_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trb_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2478,7 +2486,7 @@ void trb_qdd_hess_nz(const double* x, const double* u, const double* p, const do
   H_nz[194] = h1131;
 }
 
-void trb_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trb_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[195];
   trb_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 1764);
@@ -2489,7 +2497,7 @@ void trb_qdd_hess(const double* x, const double* u, const double* p, const doubl
   }
 }
 
-void trb_contact_kinematics(const double* x, const double* p, double* out) {
+PEDI_GENERATED_CLONES void trb_contact_kinematics(const double* x, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2638,7 +2646,7 @@ void trb_contact_kinematics(const double* x, const double* p, double* out) {
   out[37] = t59;
 }
 
-void trb_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
+PEDI_GENERATED_CLONES void trb_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -4367,7 +4375,7 @@ void trb_contact_kinematics_jac_nz(const double* x, const double* p, double* out
   out_x_nz[353] = t590;
 }
 
-void trb_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
+PEDI_GENERATED_CLONES void trb_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
   double nz_x[354];
   trb_contact_kinematics_jac_nz(x, p, out, nz_x);
   std::memset(out_x, 0, sizeof(double) * 1064);
@@ -4375,7 +4383,7 @@ void trb_contact_kinematics_jac(const double* x, const double* p, double* out, d
     out_x[trb_contact_kinematics_x_cols[k] * 38 + trb_contact_kinematics_x_rows[k]] = nz_x[k];
 }
 
-void trb_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trb_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5241,7 +5249,7 @@ void trb_contact_kinematics_hess_nz(const double* x, const double* p, const doub
   H_nz[86] = h1363;
 }
 
-void trb_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trb_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
   double nz[87];
   trb_contact_kinematics_hess_nz(x, p, w, nz);
   std::memset(H, 0, sizeof(double) * 784);
@@ -5252,7 +5260,7 @@ void trb_contact_kinematics_hess(const double* x, const double* p, const double*
   }
 }
 
-void trb_contact_acc(const double* x, const double* u, const double* p, double* acc) {
+PEDI_GENERATED_CLONES void trb_contact_acc(const double* x, const double* u, const double* p, double* acc) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5458,7 +5466,7 @@ void trb_contact_acc(const double* x, const double* u, const double* p, double* 
   acc[5] = t1820;
 }
 
-void trb_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
+PEDI_GENERATED_CLONES void trb_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -6412,7 +6420,7 @@ void trb_contact_acc_jac_nz(const double* x, const double* u, const double* p, d
   acc_u_nz[29] = t2410;
 }
 
-void trb_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
+PEDI_GENERATED_CLONES void trb_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
   double nz_x[114];
   double nz_u[30];
   trb_contact_acc_jac_nz(x, u, p, acc, nz_x, nz_u);
@@ -6424,7 +6432,7 @@ void trb_contact_acc_jac(const double* x, const double* u, const double* p, doub
     acc_u[trb_contact_acc_u_cols[k] * 6 + trb_contact_acc_u_rows[k]] = nz_u[k];
 }
 
-void trb_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trb_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10037,7 +10045,7 @@ void trb_contact_acc_hess_nz(const double* x, const double* u, const double* p, 
   H_nz[302] = h1971;
 }
 
-void trb_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trb_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[303];
   trb_contact_acc_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 1764);
@@ -10048,7 +10056,7 @@ void trb_contact_acc_hess(const double* x, const double* u, const double* p, con
   }
 }
 
-void trb_contact_force_local(const double* x, const double* u, const double* p, double* out) {
+PEDI_GENERATED_CLONES void trb_contact_force_local(const double* x, const double* u, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10154,7 +10162,7 @@ void trb_contact_force_local(const double* x, const double* u, const double* p, 
   out[5] = t193;
 }
 
-void trb_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
+PEDI_GENERATED_CLONES void trb_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10560,7 +10568,7 @@ void trb_contact_force_local_jac_nz(const double* x, const double* u, const doub
   out_u_nz[17] = t69;
 }
 
-void trb_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
+PEDI_GENERATED_CLONES void trb_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
   double nz_x[54];
   double nz_u[18];
   trb_contact_force_local_jac_nz(x, u, p, out, nz_x, nz_u);
@@ -10572,7 +10580,7 @@ void trb_contact_force_local_jac(const double* x, const double* u, const double*
     out_u[trb_contact_force_local_u_cols[k] * 6 + trb_contact_force_local_u_rows[k]] = nz_u[k];
 }
 
-void trb_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trb_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -11575,7 +11583,7 @@ void trb_contact_force_local_hess_nz(const double* x, const double* u, const dou
   H_nz[122] = h5060;
 }
 
-void trb_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trb_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[123];
   trb_contact_force_local_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 1764);
@@ -11586,7 +11594,7 @@ void trb_contact_force_local_hess(const double* x, const double* u, const double
   }
 }
 
-void trb_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_GENERATED_CLONES void trb_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[14];
   trb_qdd(x, u, p, qdd);
   for (int i = 0; i < 14; ++i) {
@@ -11596,7 +11604,7 @@ void trb_step(const double* x, const double* u, const double* p, double dt, doub
   }
 }
 
-void trb_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_GENERATED_CLONES void trb_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[14];
   double fx[63];
   double fu[50];

@@ -6,9 +6,17 @@
 #include <cmath>
 #include <cstring>
 
+// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
+// multiversioning) where the build does not target AVX2 already.
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
+#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
+#else
+#define PEDI_GENERATED_CLONES
+#endif
+
 namespace pedi::generated {
 
-void trbo1d_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_GENERATED_CLONES void trbo1d_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -200,7 +208,7 @@ void trbo1d_qdd(const double* x, const double* u, const double* p, double* qdd) 
   qdd[14] = t121;
 }
 
-void trbo1d_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_GENERATED_CLONES void trbo1d_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -909,7 +917,7 @@ void trbo1d_qdd_jac_nz(const double* x, const double* u, const double* p, double
   qdd_u_nz[56] = t197;
 }
 
-void trbo1d_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_GENERATED_CLONES void trbo1d_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[63];
   double nz_u[57];
   trbo1d_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -921,7 +929,7 @@ void trbo1d_qdd_jac(const double* x, const double* u, const double* p, double* q
     qdd_u[trbo1d_qdd_u_cols[k] * 15 + trbo1d_qdd_u_rows[k]] = nz_u[k];
 }
 
-void trbo1d_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trbo1d_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2519,7 +2527,7 @@ void trbo1d_qdd_hess_nz(const double* x, const double* u, const double* p, const
   H_nz[194] = h1132;
 }
 
-void trbo1d_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trbo1d_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[195];
   trbo1d_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 2025);
@@ -2530,7 +2538,7 @@ void trbo1d_qdd_hess(const double* x, const double* u, const double* p, const do
   }
 }
 
-void trbo1d_contact_kinematics(const double* x, const double* p, double* out) {
+PEDI_GENERATED_CLONES void trbo1d_contact_kinematics(const double* x, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2679,7 +2687,7 @@ void trbo1d_contact_kinematics(const double* x, const double* p, double* out) {
   out[37] = t59;
 }
 
-void trbo1d_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
+PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -4408,7 +4416,7 @@ void trbo1d_contact_kinematics_jac_nz(const double* x, const double* p, double* 
   out_x_nz[353] = t606;
 }
 
-void trbo1d_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
+PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
   double nz_x[354];
   trbo1d_contact_kinematics_jac_nz(x, p, out, nz_x);
   std::memset(out_x, 0, sizeof(double) * 1140);
@@ -4416,7 +4424,7 @@ void trbo1d_contact_kinematics_jac(const double* x, const double* p, double* out
     out_x[trbo1d_contact_kinematics_x_cols[k] * 38 + trbo1d_contact_kinematics_x_rows[k]] = nz_x[k];
 }
 
-void trbo1d_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5282,7 +5290,7 @@ void trbo1d_contact_kinematics_hess_nz(const double* x, const double* p, const d
   H_nz[86] = h1364;
 }
 
-void trbo1d_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
   double nz[87];
   trbo1d_contact_kinematics_hess_nz(x, p, w, nz);
   std::memset(H, 0, sizeof(double) * 900);
@@ -5293,7 +5301,7 @@ void trbo1d_contact_kinematics_hess(const double* x, const double* p, const doub
   }
 }
 
-void trbo1d_contact_acc(const double* x, const double* u, const double* p, double* acc) {
+PEDI_GENERATED_CLONES void trbo1d_contact_acc(const double* x, const double* u, const double* p, double* acc) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5508,7 +5516,7 @@ void trbo1d_contact_acc(const double* x, const double* u, const double* p, doubl
   acc[5] = t1836;
 }
 
-void trbo1d_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
+PEDI_GENERATED_CLONES void trbo1d_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -6539,7 +6547,7 @@ void trbo1d_contact_acc_jac_nz(const double* x, const double* u, const double* p
   acc_u_nz[53] = t2437;
 }
 
-void trbo1d_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
+PEDI_GENERATED_CLONES void trbo1d_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
   double nz_x[114];
   double nz_u[54];
   trbo1d_contact_acc_jac_nz(x, u, p, acc, nz_x, nz_u);
@@ -6551,7 +6559,7 @@ void trbo1d_contact_acc_jac(const double* x, const double* u, const double* p, d
     acc_u[trbo1d_contact_acc_u_cols[k] * 6 + trbo1d_contact_acc_u_rows[k]] = nz_u[k];
 }
 
-void trbo1d_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trbo1d_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10164,7 +10172,7 @@ void trbo1d_contact_acc_hess_nz(const double* x, const double* u, const double* 
   H_nz[302] = h1972;
 }
 
-void trbo1d_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trbo1d_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[303];
   trbo1d_contact_acc_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 2025);
@@ -10175,7 +10183,7 @@ void trbo1d_contact_acc_hess(const double* x, const double* u, const double* p, 
   }
 }
 
-void trbo1d_contact_force_local(const double* x, const double* u, const double* p, double* out) {
+PEDI_GENERATED_CLONES void trbo1d_contact_force_local(const double* x, const double* u, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10281,7 +10289,7 @@ void trbo1d_contact_force_local(const double* x, const double* u, const double* 
   out[5] = t195;
 }
 
-void trbo1d_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
+PEDI_GENERATED_CLONES void trbo1d_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10687,7 +10695,7 @@ void trbo1d_contact_force_local_jac_nz(const double* x, const double* u, const d
   out_u_nz[17] = t69;
 }
 
-void trbo1d_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
+PEDI_GENERATED_CLONES void trbo1d_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
   double nz_x[54];
   double nz_u[18];
   trbo1d_contact_force_local_jac_nz(x, u, p, out, nz_x, nz_u);
@@ -10699,7 +10707,7 @@ void trbo1d_contact_force_local_jac(const double* x, const double* u, const doub
     out_u[trbo1d_contact_force_local_u_cols[k] * 6 + trbo1d_contact_force_local_u_rows[k]] = nz_u[k];
 }
 
-void trbo1d_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_GENERATED_CLONES void trbo1d_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -11702,7 +11710,7 @@ void trbo1d_contact_force_local_hess_nz(const double* x, const double* u, const 
   H_nz[122] = h5063;
 }
 
-void trbo1d_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_GENERATED_CLONES void trbo1d_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[123];
   trbo1d_contact_force_local_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 2025);
@@ -11713,7 +11721,7 @@ void trbo1d_contact_force_local_hess(const double* x, const double* u, const dou
   }
 }
 
-void trbo1d_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_GENERATED_CLONES void trbo1d_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[15];
   trbo1d_qdd(x, u, p, qdd);
   for (int i = 0; i < 15; ++i) {
@@ -11723,7 +11731,7 @@ void trbo1d_step(const double* x, const double* u, const double* p, double dt, d
   }
 }
 
-void trbo1d_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_GENERATED_CLONES void trbo1d_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[15];
   double fx[63];
   double fu[57];
