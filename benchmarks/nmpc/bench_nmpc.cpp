@@ -57,7 +57,7 @@ struct Loop {
   }
 };
 
-// Per-call wall times of one benchmark run: the p99 goes into a counter (ms).
+// Per-call wall times of one benchmark run; report() puts their p50 and p99 into counters (ms).
 struct CallTimes {
   std::vector<double> ms;
   CallTimes() { ms.reserve(1 << 16); }
@@ -70,6 +70,10 @@ struct CallTimes {
     const size_t i = std::min(ms.size() - 1, static_cast<size_t>(q * (ms.size() - 1) + 0.5));
     std::nth_element(ms.begin(), ms.begin() + i, ms.end());
     return ms[i];
+  }
+  void report(benchmark::State& st) {
+    st.counters["p99_ms"] = quantile(0.99);
+    st.counters["p50_ms"] = quantile(0.5);
   }
 };
 
@@ -94,8 +98,7 @@ void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N
   }
   st.counters["iterations"] = L.iters / std::max(1, L.solves);
   st.counters["not_solved"] = fails;
-  st.counters["p99_ms"] = times.quantile(0.99);
-  st.counters["p50_ms"] = times.quantile(0.5);
+  times.report(st);
   if (be == ocp::SolverBackend::RiccatiIpm) {
     // mean split of a solve: model values + Jacobians, curvature, Newton system
     const double n = std::max(1, L.solves);
@@ -137,8 +140,7 @@ void rtiStep(benchmark::State& st, Instance inst, int threads = 1) {
     fails += p != NmpcStatus::Solved || s.status != NmpcStatus::RtiStep;
   }
   st.counters["feedback_us"] = 1e6 * feedback_s / std::max(1, L.solves);
-  st.counters["p99_ms"] = times.quantile(0.99);
-  st.counters["p50_ms"] = times.quantile(0.5);
+  times.report(st);
   st.counters["not_rti"] = fails;
 }
 

@@ -54,20 +54,19 @@ int HelperThread::claim(std::uint64_t gen, int only) {
   }
 }
 
-int HelperThread::claimNext() { return claim(gen_); }
 bool HelperThread::claimIf(int i) { return claim(gen_, i) == i; }
 
-void HelperThread::finish() {
-  for (int i; (i = claim(gen_)) >= 0;) {
+void HelperThread::runClaimed(std::uint64_t gen) {
+  for (int i; (i = claim(gen)) >= 0;) {
     fn_(ctx_, i);
     complete();
   }
-  for (int i = 0; done_.load(std::memory_order_acquire) != n_; ++i) {
-    if (i < 20000)
-      cpuRelax();
-    else
-      std::this_thread::yield();  // the helper may have been descheduled mid-item
-  }
+}
+
+void HelperThread::finish() {
+  runClaimed(gen_);
+  // then the items the helper is still working on (it may have been descheduled mid-item)
+  spinUntil([&] { return done_.load(std::memory_order_acquire) == n_; });
 }
 
 void HelperThread::loop(int worker_index) {
@@ -90,10 +89,7 @@ void HelperThread::loop(int worker_index) {
     if (stop_.load()) return;
     seen = gen;
     // fn_/ctx_ belong to generation `gen` while one of its items is claimed and not completed
-    for (int i; (i = claim(gen)) >= 0;) {
-      fn_(ctx_, i);
-      complete();
-    }
+    runClaimed(gen);
   }
 }
 

@@ -26,17 +26,23 @@ inline void cpuRelax() {
 #endif
 }
 
-/// Waits until `flag` is non-zero and returns it: spins, then yields (on a loaded machine the
-/// thread that sets it may have been descheduled).
-inline int awaitFlag(const std::atomic<int>& flag) {
-  for (int i = 0;; ++i) {
-    const int v = flag.load(std::memory_order_acquire);
-    if (v != 0) return v;
+/// Spins until `done()`, then yields between polls (on a loaded machine the thread that makes
+/// it true may have been descheduled).
+template <class Done>
+void spinUntil(Done done) {
+  for (int i = 0; !done(); ++i) {
     if (i < 20000)
       cpuRelax();
     else
       std::this_thread::yield();
   }
+}
+
+/// Waits until `flag` is non-zero and returns it.
+inline int awaitFlag(const std::atomic<int>& flag) {
+  int v = 0;
+  spinUntil([&] { return (v = flag.load(std::memory_order_acquire)) != 0; });
+  return v;
 }
 
 class HelperThread {
@@ -48,14 +54,13 @@ class HelperThread {
   HelperThread& operator=(const HelperThread&) = delete;
 
   /// Publishes items 0..n-1 of `f(int)`; `f` must stay alive until finish() returns. Then the
-  /// caller claims items with claimNext() / claimIf() and must end with finish().
+  /// caller may claim items with claimIf() (reporting each with complete()) and must end with
+  /// finish().
   template <class F>
   void begin(int n, F& f) {
     publish(
         n, +[](void* c, int i) { (*static_cast<F*>(c))(i); }, &f);
   }
-  /// The next unclaimed item (now claimed by the caller), or -1 when all are claimed.
-  int claimNext();
   /// Claims item i if it is the next unclaimed one.
   bool claimIf(int i);
   /// The caller reports an item it claimed as done.
@@ -78,6 +83,7 @@ class HelperThread {
   static constexpr std::uint64_t kMask = (std::uint64_t{1} << kBits) - 1;
   void publish(int n, void (*fn)(void*, int), void* ctx);
   int claim(std::uint64_t gen, int only = -1);
+  void runClaimed(std::uint64_t gen);  // claims and runs items of `gen` until none is left
   void loop(int worker_index);
 
   std::atomic<std::uint64_t> state_{0};

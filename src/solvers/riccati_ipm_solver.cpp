@@ -151,11 +151,10 @@ struct RiccatiIpmSolver::Impl {
     // structural non-zeros of [B A] (column-compressed) when sparse products pay off
     bool sparse_ba = false;
     std::vector<int> ba_colptr, ba_row;
-    // per structural non-zero t (column-compressed order): its offset in BA's storage, its value
-    // (gathered once per recursion), and the columns it scales in P BA (P_{k+1}) and in
-    // BA' (P BA) ((P BA)') — fixed addresses, so the pointer lists are built once
+    // per structural non-zero t (column-compressed order): its offset in BA's storage and the
+    // columns it scales in P BA (P_{k+1}) and in BA' (P BA) ((P BA)') — fixed addresses, so the
+    // pointer lists are built once
     std::vector<int> ba_lin;
-    std::vector<double> ba_val;
     std::vector<const double*> ba_p, ba_pt;
   };
 
@@ -163,12 +162,13 @@ struct RiccatiIpmSolver::Impl {
   // stages, so that they stay in the cache (per-stage copies made the recursion's working set
   // ~2 MB at N = 25).
   struct RecursionScratch {
-    MatrixXd PBA;   // P BA (nx x nv)
-    MatrixXd PBAt;  // (P BA)' (nv x nx), sparse path
-    MatrixXd Lp;    // Cholesky factor of P_{k+1}
-    MatrixXd Ha;    // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
-    MatrixXd Zt;    // (nv+1) x nu: Z' (first rho columns)
-    MatrixXd Hr;    // reduced (nv+1)^2, lower triangle
+    MatrixXd PBA;                // P BA (nx x nv)
+    MatrixXd PBAt;               // (P BA)' (nv x nx), sparse path
+    MatrixXd Lp;                 // Cholesky factor of P_{k+1}
+    MatrixXd Ha;                 // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
+    MatrixXd Zt;                 // (nv+1) x nu: Z' (first rho columns)
+    MatrixXd Hr;                 // reduced (nv+1)^2, lower triangle
+    std::vector<double> ba_val;  // BA's structural non-zeros, gathered (sparse path)
   } rs;
 
   OcpProblem& prob;
@@ -317,7 +317,7 @@ struct RiccatiIpmSolver::Impl {
         w.ba_colptr[j + 1] = static_cast<int>(w.ba_row.size());
       }
       w.ba_lin.resize(nnz);
-      w.ba_val.assign(nnz, 0.0);
+      if (static_cast<int>(rs.ba_val.size()) < nnz) rs.ba_val.assign(nnz, 0.0);
       w.ba_p.resize(nnz);
       w.ba_pt.resize(nnz);
       for (int j = 0; j < w.nv; ++j)
@@ -368,7 +368,7 @@ struct RiccatiIpmSolver::Impl {
       w.hdiag.tail(nx) = c.Q.diagonal();
       w.hcost_diagonal = (c.R.array() != 0.0).count() == (c.R.diagonal().array() != 0.0).count() &&
                          (c.Q.array() != 0.0).count() == (c.Q.diagonal().array() != 0.0).count() &&
-                         (w.nu == 0 || (c.M.array() == 0.0).all());
+                         (c.M.array() == 0.0).all();
       w.wref.head(w.nu) = c.u_ref;
       w.wref.tail(nx) = c.x_ref;
       w.lin.head(w.nu) = c.r;
@@ -431,7 +431,7 @@ struct RiccatiIpmSolver::Impl {
     st.model_time_s += seconds(t0, Clock::now());
     return ok;
   }
-  // Stage k of evaluate() (runs on the helper thread for the upper half of the stages).
+  // Stage k of evaluate() (on the helper thread for the stages it claims).
   bool evaluateStage(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac, int k) {
     StageModel& model = prob.model();
     const Vars& v = vs[k];
@@ -740,7 +740,7 @@ struct RiccatiIpmSolver::Impl {
         // BA' P BA and BA'(P b + p) over the structural non-zeros of BA (contiguous axpys)
         const int* cp = w.ba_colptr.data();
         const int nnz = cp[nv];
-        double* val = w.ba_val.data();
+        double* val = rs.ba_val.data();
         const double* ba = e.BA.data();
         for (int t = 0; t < nnz; ++t) val[t] = ba[w.ba_lin[t]];
         for (int j = 0; j < nv; ++j) {
