@@ -182,6 +182,7 @@ struct RiccatiIpmSolver::Impl {
   SolverStats st;
   SolverStatus status = SolverStatus::InvalidInput;
   bool have_guess = false;
+  bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
   bool have_duals = false;
   bool prepared = false;
   double mu = 0.1;
@@ -198,8 +199,14 @@ struct RiccatiIpmSolver::Impl {
     std::atomic<bool> failed{false};
     double mu = 0.0;
     bool exact = false;
-    bool active = false;  // backward() waits for the flags
+    bool active = false;    // backward() waits for the flags
+    bool evaluate = false;  // RTI: evaluate each stage (prepareStage) before condensing it
   } la;
+  // Time spent on one thread in the look-ahead's per-stage work.
+  struct LookAheadTimes {
+    double hess_s = 0.0;
+    double model_s = 0.0;
+  };
 
   Impl(OcpProblem& p, const Options& o) : prob(p), opt(o), N(p.N()), nx(p.nx()), nu(p.nu()) {
     cur.resize(N + 1);
@@ -693,8 +700,12 @@ struct RiccatiIpmSolver::Impl {
   // Backward generalized Riccati recursion with regularisation delta on the Hessian.
   // During a look-ahead (la.active) stage k first waits for its condensed system.
   bool backward(double delta) {
+    LookAheadTimes unused;
+    return backward(delta, unused);
+  }
+  bool backward(double delta, LookAheadTimes& times) {
     // terminal stage
-    if (la.active && !stageCondensed(N)) return false;
+    if (la.active && !stageCondensed(N, times)) return false;
     {
       Work& w = wk[N];
       w.P = w.H.selfadjointView<Eigen::Lower>();
@@ -715,7 +726,7 @@ struct RiccatiIpmSolver::Impl {
       }
     }
     for (int k = N - 1; k >= 0; --k) {
-      if (la.active && !stageCondensed(k)) return false;
+      if (la.active && !stageCondensed(k, times)) return false;
       Work& w = wk[k];
       const Work& wn = wk[k + 1];
       const Eval& e = ev[k];
@@ -943,7 +954,9 @@ struct RiccatiIpmSolver::Impl {
   // With a helper thread, the helper condenses stages N, N-1, ... while this thread runs the
   // recursion right behind it (the recursion at stage k needs only stage k's condensed system);
   // a stage the helper has not claimed yet when the recursion reaches it is condensed here.
-  bool newtonSystem(double mu_, bool exact) {
+  // With `evaluate_stages` (RTI with a helper), each stage is also evaluated there first
+  // (prepareStage), so the model evaluations run beside the recursion as well.
+  bool newtonSystem(double mu_, bool exact, bool evaluate_stages = false) {
     const auto t0 = Clock::now();
     const double hess0 = st.hessian_time_s;
     bool ok;
@@ -952,16 +965,18 @@ struct RiccatiIpmSolver::Impl {
       la.failed.store(false, std::memory_order_relaxed);
       la.mu = mu_;
       la.exact = exact;
-      double hess_s[2] = {0.0, 0.0};  // curvature time on this thread / on the helper
-      auto item = [&](int i) { condenseClaimed(N - i, hess_s[currentStageWorker() == 0 ? 0 : 1]); };
+      la.evaluate = evaluate_stages;
+      LookAheadTimes times[2];  // on this thread / on the helper
+      auto item = [&](int i) { condenseClaimed(N - i, times[currentStageWorker() == 0 ? 0 : 1]); };
       helper->begin(N + 1, item);  // item i = stage N - i
       la.active = true;
-      ok = backward(0.0);
+      ok = backward(0.0, times[0]);
       la.active = false;
       helper->finish();
       ok = ok || (!la.failed.load() && factoriseRegularised());
-      // the curvature ran beside the recursion: its time is reported, not subtracted
-      st.hessian_time_s += hess_s[0] + hess_s[1];
+      // the curvature (and model) ran beside the recursion: its time is reported, not subtracted
+      st.hessian_time_s += times[0].hess_s + times[1].hess_s;
+      st.model_time_s += times[0].model_s + times[1].model_s;
       st.newton_time_s += seconds(t0, Clock::now());
     } else {
       ok = condense(mu_, exact) && factorise();
@@ -970,17 +985,22 @@ struct RiccatiIpmSolver::Impl {
     return ok;
   }
   // Look-ahead condensation: condense stage k (claimed by this thread) and publish its flag.
-  void condenseClaimed(int k, double& hess_s) {
-    const bool okk =
-        !la.failed.load(std::memory_order_relaxed) && condenseStage(k, la.mu, la.exact, hess_s);
+  void condenseClaimed(int k, LookAheadTimes& times) {
+    bool okk = !la.failed.load(std::memory_order_relaxed);
+    if (okk && la.evaluate) {
+      const auto tm = Clock::now();
+      okk = prepareStage(k);
+      times.model_s += seconds(tm, Clock::now());
+    }
+    okk = okk && condenseStage(k, la.mu, la.exact, times.hess_s);
     if (!okk) la.failed.store(true, std::memory_order_relaxed);
     ready[k].store(okk ? 1 : 2, std::memory_order_release);
   }
   // The recursion's wait for stage k's condensed system: condenses it here when the helper has
   // not claimed it yet. False when a condensation failed.
-  bool stageCondensed(int k) {
+  bool stageCondensed(int k, LookAheadTimes& times) {
     if (helper->claimIf(N - k)) {
-      condenseClaimed(k, st.hessian_time_s);
+      condenseClaimed(k, times);
       helper->complete();
     }
     return awaitFlag(ready[k]) == 1;
@@ -1471,26 +1491,21 @@ struct RiccatiIpmSolver::Impl {
       coldStart();
     }
     mu = opt.mu_rti;
-    if (!evaluate(cur, ev, true)) {
-      status = SolverStatus::NumericalFailure;
-      return status;
-    }
-    if (!have_guess) {
-      initSlacks(false, mu);
-      have_guess = true;
+    rti_cold = !have_guess;
+    have_guess = true;
+    bool ok;
+    if (helper) {
+      // the helper evaluates and condenses stages N, N-1, ... right ahead of the recursion
+      ok = newtonSystem(mu, opt.rti_exact_hessian, true);
     } else {
-      for (int k = 0; k <= N; ++k)
-        for (int i = 0; i < ni(k); ++i) {
-          Vars& v = cur[k];
-          if (wk[k].cold[i]) {
-            initSlack(k, i, false, mu);
-            continue;
-          }
-          if (!(v.s[i] > 0.0)) v.s[i] = opt.slack_push_warm;
-          if (!(v.z[i] > 0.0)) v.z[i] = mu / v.s[i];
-        }
+      const auto tm = Clock::now();
+      ok = true;
+      for (int k = 0; k <= N && ok; ++k) ok = prepareStage(k);
+      st.model_time_s += seconds(tm, Clock::now());
+      ok = ok && newtonSystem(mu, opt.rti_exact_hessian);
     }
-    if (!newtonSystem(mu, opt.rti_exact_hessian)) {
+    if (!ok) {
+      if (rti_cold) have_guess = false;
       status = SolverStatus::NumericalFailure;
       return status;
     }
@@ -1498,6 +1513,23 @@ struct RiccatiIpmSolver::Impl {
     status = SolverStatus::Solved;
     st.solve_time_s = seconds(t0, Clock::now());
     return status;
+  }
+
+  // RTI, stage k of prepare(): evaluation with Jacobians at the guess and slacks made valid
+  // (initialised from the constraint values after a cold start or for new rows, kept positive
+  // otherwise). Stage-local, so it can run on the helper.
+  bool prepareStage(int k) {
+    if (!evaluateStage(cur, ev, true, k)) return false;
+    Vars& v = cur[k];
+    for (int i = 0; i < ni(k); ++i) {
+      if (rti_cold || wk[k].cold[i]) {
+        initSlack(k, i, false, mu);
+        continue;
+      }
+      if (!(v.s[i] > 0.0)) v.s[i] = opt.slack_push_warm;
+      if (!(v.z[i] > 0.0)) v.z[i] = mu / v.s[i];
+    }
+    return true;
   }
 
   SolverStatus feedback(const Eigen::Ref<const VectorXd>& x0) {
