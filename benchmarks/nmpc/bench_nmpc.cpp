@@ -37,10 +37,11 @@ struct Loop {
   double iters = 0.0;
   int solves = 0;
 
-  Loop(Instance inst, ocp::SolverBackend be, int N, int threads = 1) {
+  Loop(Instance inst, ocp::SolverBackend be, int N, int threads = 1, bool chord = true) {
     NmpcConfig c = baseConfig(inst, N);
     c.backend = be;
     c.riccati.num_threads = threads;
+    if (!chord) c.riccati.chord_tol_factor = 0.0;
     nmpc = std::make_unique<Nmpc>(TrbParams::tron1(), c);
     fill(inst, *nmpc, init);
   }
@@ -77,10 +78,11 @@ struct CallTimes {
   }
 };
 
-void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N, int threads = 1) {
-  Loop L(inst, be, N, threads);
+void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N, int threads = 1,
+               bool chord = true) {
+  Loop L(inst, be, N, threads, chord);
   CallTimes times;
-  int fails = 0;
+  int fails = 0, chords = 0;
   double split[3] = {0.0, 0.0, 0.0};
   for (auto _ : st) {
     st.PauseTiming();
@@ -95,6 +97,7 @@ void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N
     split[0] += s.stats.model_time_s;
     split[1] += s.stats.hessian_time_s;
     split[2] += s.stats.newton_time_s;
+    chords += s.stats.chord_steps;
   }
   st.counters["iterations"] = L.iters / std::max(1, L.solves);
   st.counters["not_solved"] = fails;
@@ -105,6 +108,7 @@ void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N
     st.counters["model_ms"] = 1e3 * split[0] / n;
     st.counters["hess_ms"] = 1e3 * split[1] / n;
     st.counters["newton_ms"] = 1e3 * split[2] / n;
+    st.counters["chords"] = chords / n;  // chord steps per solve (of `iterations`)
   }
 }
 
@@ -174,6 +178,11 @@ void registerAll() {
                                  [i](benchmark::State& s) { rtiStep(s, i, 2); })
         ->Unit(benchmark::kMillisecond)
         ->UseRealTime();
+    // Newton steps only (RiccatiIpmOptions::chord_tol_factor = 0): what the chord steps save
+    benchmark::RegisterBenchmark(
+        key("warm", i, "riccati_newton").c_str(),
+        [i](benchmark::State& s) { warmSolve(s, i, B::RiccatiIpm, 25, 1, false); })
+        ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(key("warm", i, "ipopt").c_str(), [i](benchmark::State& s) {
       warmSolve(s, i, B::Ipopt, 25);
     })->Unit(benchmark::kMillisecond);
@@ -232,18 +241,19 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       auto it = m.find(k);
       return it == m.end() ? 0.0 : it->second;
     };
-    std::printf("%-16s %7s %7s %8s %7s %7s %8s %7s %10s %7s %7s %8s %11s\n", "instance", "cold",
-                "warm", "warm_p99", "rti", "rti_p99", "warm_2t", "rti_2t", "ipopt_warm", "ip/warm",
-                "ip/rti", "ip/warm2t", "it warm/ip");
+    std::printf("%-16s %7s %7s %8s %9s %7s %7s %8s %7s %10s %7s %7s %8s %11s\n", "instance", "cold",
+                "warm", "warm_p99", "warm_newt", "rti", "rti_p99", "warm_2t", "rti_2t",
+                "ipopt_warm", "ip/warm", "ip/rti", "ip/warm2t", "it warm/ip");
     for (Instance i : kInstances) {
       const double c = get(key("cold", i, "riccati")), w = get(key("warm", i, "riccati")),
                    r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt")),
                    w2 = get(key("warm", i, "riccati_2t")), r2 = get(key("rti", i, "riccati_2t"));
       std::printf(
-          "%-16s %7.3f %7.3f %8.3f %7.3f %7.3f %8.3f %7.3f %10.3f %7.1f %7.1f %8.1f %5.1f/%-5.1f\n",
-          name(i), c, w, p99_[key("warm", i, "riccati")], r, p99_[key("rti", i, "riccati")], w2, r2,
-          ip, ip / w, ip / r, ip / w2, iters_[key("warm", i, "riccati")],
-          iters_[key("warm", i, "ipopt")]);
+          "%-16s %7.3f %7.3f %8.3f %9.3f %7.3f %7.3f %8.3f %7.3f %10.3f %7.1f %7.1f %8.1f "
+          "%5.1f/%-5.1f\n",
+          name(i), c, w, p99_[key("warm", i, "riccati")], get(key("warm", i, "riccati_newton")), r,
+          p99_[key("rti", i, "riccati")], w2, r2, ip, ip / w, ip / r, ip / w2,
+          iters_[key("warm", i, "riccati")], iters_[key("warm", i, "ipopt")]);
     }
     std::printf("horizon sweep (warm, stance_forward):\n");
     for (int N : {10, 25, 50, 75, 100}) {

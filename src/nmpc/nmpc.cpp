@@ -483,6 +483,7 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
     sol_.stats.model_time_s = st.model_time_s;
     sol_.stats.hessian_time_s = st.hessian_time_s;
     sol_.stats.newton_time_s = st.newton_time_s;
+    sol_.stats.chord_steps = st.chord_steps;
   }
   sol_.stats.solve_time_s = since(t0);
   return sol_;

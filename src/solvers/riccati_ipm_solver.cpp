@@ -124,6 +124,7 @@ struct RiccatiIpmSolver::Impl {
     VectorXd h;              // condensed gradient
     VectorXd b;              // dynamics defect
     VectorXd sig, coef, rg;  // per inequality row
+    VectorXd sfact;          // per inequality row: the slack at the factorisation (chord steps)
     VectorXd tx;             // nx scratch
     VectorXd hg;             // gradient of the stage problem
     RowMatrix E;             // constraint rows m_max x (nv+1) (row operations: row-major)
@@ -135,6 +136,8 @@ struct RiccatiIpmSolver::Impl {
     MatrixXd Wt;            // (nv+1) x nu: u1 = Wt' [u2; x; 1] (first rho columns)
     MatrixXd Hp1t;          // (nv+1) x nu: permuted rows [0, rho) of Ha, transposed
     MatrixXd Kt;            // (nx+1) x nu: u2 = Kt' [x; 1] (first nz columns)
+    MatrixXd Zt;            // (nv+1) x nu: Z' (first rho columns)
+    MatrixXd Lr;            // nu x nu: Cholesky factor of the reduced Ruu (first nz, lower)
     MatrixXd P;
     VectorXd p;
     MatrixXd Gp;  // nx x nx (mk rows)
@@ -166,8 +169,8 @@ struct RiccatiIpmSolver::Impl {
     MatrixXd PBAt;               // (P BA)' (nv x nx), sparse path
     MatrixXd Lp;                 // Cholesky factor of P_{k+1}
     MatrixXd Ha;                 // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
-    MatrixXd Zt;                 // (nv+1) x nu: Z' (first rho columns)
     MatrixXd Hr;                 // reduced (nv+1)^2, lower triangle
+    VectorXd hr, v1;             // chord step: the affine row of Hr, L^-1 r_u
     std::vector<double> ba_val;  // BA's structural non-zeros, gathered (sparse path)
   } rs;
 
@@ -185,6 +188,7 @@ struct RiccatiIpmSolver::Impl {
   bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
   bool have_duals = false;
   bool prepared = false;
+  bool chord_step = false;  // the step in wk is a chord step (forward's dz)
   double mu = 0.1;
   double delta_w_last = 0.0;
   int nreg = 0;
@@ -262,6 +266,7 @@ struct RiccatiIpmSolver::Impl {
       w.sig = VectorXd::Zero(w.ni_max);
       w.coef = VectorXd::Zero(w.ni_max);
       w.rg = VectorXd::Zero(w.ni_max);
+      w.sfact = VectorXd::Zero(w.ni_max);
       w.tx = VectorXd::Zero(nx);
       w.hg = VectorXd::Zero(w.nv);
       w.E = RowMatrix::Zero(std::max(w.m_max, 1), w.nv + 1);
@@ -271,6 +276,8 @@ struct RiccatiIpmSolver::Impl {
       w.Wt = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
       w.Hp1t = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
       w.Kt = MatrixXd::Zero(nx + 1, std::max(w.nu, 1));
+      w.Zt = MatrixXd::Zero(w.nv + 1, std::max(w.nu, 1));
+      w.Lr = MatrixXd::Zero(std::max(w.nu, 1), std::max(w.nu, 1));
       w.P = MatrixXd::Zero(nx, nx);
       w.p = VectorXd::Zero(nx);
       w.Gp = MatrixXd::Zero(nx, nx);
@@ -293,7 +300,8 @@ struct RiccatiIpmSolver::Impl {
       rs.PBAt = MatrixXd::Zero(nv, nx);
       rs.Lp = MatrixXd::Zero(nx, nx);
       rs.Ha = MatrixXd::Zero(nv + 1, nv + 1);
-      rs.Zt = MatrixXd::Zero(nv + 1, std::max(nu, 1));
+      rs.hr = VectorXd::Zero(nv + 1);
+      rs.v1 = VectorXd::Zero(std::max(nu, 1));
       rs.Hr = MatrixXd::Zero(nv + 1, nv + 1);
     }
     filter.assign(256, {0.0, 0.0});
@@ -633,6 +641,7 @@ struct RiccatiIpmSolver::Impl {
     const int n = ni(k);
     for (int i = 0; i < n; ++i) {
       const double si = v.s[i];
+      w.sfact[i] = si;
       w.sig[i] = v.z[i] / si;
       w.rg[i] = ineqValue(v, e, k, i) + si;
       w.coef[i] = mu_ / si + w.sig[i] * w.rg[i];
@@ -887,14 +896,14 @@ struct RiccatiIpmSolver::Impl {
           for (int i = 0; i < n2; ++i) wt[i] *= inv;
         }
         for (int t = 0; t < rho; ++t) {
-          double* zt = &rs.Zt(0, t);
+          double* zt = &w.Zt(0, t);
           std::copy_n(&w.Hp1t(rho, t), n2, zt);
           for (int r = 0; r < rho; ++r) ca[r] = 0.5 * w.Hp1t(r, t), pa[r] = &w.Wt(0, r);
           multiAxpy(n2, rho, ca, pa, zt);
         }
-        for (int t = 0; t < rho; ++t) pa[2 * t] = &rs.Zt(0, t), pa[2 * t + 1] = &w.Wt(0, t);
+        for (int t = 0; t < rho; ++t) pa[2 * t] = &w.Zt(0, t), pa[2 * t + 1] = &w.Wt(0, t);
         for (int j = 0; j < n2; ++j) {
-          for (int t = 0; t < rho; ++t) ca[2 * t] = w.Wt(j, t), ca[2 * t + 1] = rs.Zt(j, t);
+          for (int t = 0; t < rho; ++t) ca[2 * t] = w.Wt(j, t), ca[2 * t + 1] = w.Zt(j, t);
           multiAxpy(n2 - j, 2 * rho, ca, pa, &rs.Hr(j, j), j);
         }
       }
@@ -906,6 +915,7 @@ struct RiccatiIpmSolver::Impl {
         Eigen::LLT<Eigen::Ref<MatrixXd>> llt(Ruu);
         if (llt.info() != Eigen::Success) return false;
         const auto Lr = rs.Hr.topLeftCorner(nz, nz);
+        for (int j = 0; j < nz; ++j) std::copy_n(&Lr(j, j), nz - j, &w.Lr(j, j));  // chord steps
         // V' = rows [nz, n2) x columns [0, nz) of Hr ((nx+1) x nz), overwritten in place
         auto Vt = [&](int i, int t) -> double& { return rs.Hr(nz + i, t); };
         double* ca = w.mcoef.data();
@@ -948,6 +958,120 @@ struct RiccatiIpmSolver::Impl {
       if (!std::isfinite(P.sum() + w.p.sum())) return false;
     }
     return true;
+  }
+
+  // ---------------------------------------------------------------------------------------
+  // Chord (simplified Newton) step: the matrices of the last factorisation (Hessian, Jacobians,
+  // Sigma, the elimination, P, K) with the residuals of the current iterate. Only the affine
+  // parts of the recursion are recomputed: a few matrix-vector products per stage.
+
+  // Stage k's right-hand side for a chord step at the current iterate: J_f d = -F with J_f the
+  // KKT matrix of the factorisation point (its Jacobians are in `evf`, its Hessian and Sigma in
+  // wk) and F the KKT residuals here (the dual residual dwr from residuals(), the defects, the
+  // inequality values). In the recursion's new-multiplier form the condensed gradient is
+  //   h = dwr + [0; lam_k] - BA_f' lam_{k+1} - C_f' mu + G_f' zc,  zc = z_new - z - sigma_f G_f dw
+  //     = (mu - s z)/s_f + sigma_f (g + s)
+  // (bounds alike), from z_f ds + s_f dz = mu - s z and ds = -(g + s) - G_f dw. At the
+  // factorisation point this is condenseStage()'s h.
+  void condenseRhs(int k, double mu_, const std::vector<Eval>& evf) {
+    Work& w = wk[k];
+    const Eval& e = ev[k];
+    const Eval& ef = evf[k];
+    const Vars& v = cur[k];
+    w.h = w.dwr;
+    w.h.tail(nx) += v.lam;
+    if (k < N) {
+      w.tx = -cur[k + 1].lam;
+      addBAtransposeTimes(w, ef, w.tx, w.h);
+    }
+    if (w.nc > 0) w.h.noalias() -= ef.C.topRows(w.nc).transpose() * v.mu.head(w.nc);
+    const int n = ni(k);
+    for (int i = 0; i < n; ++i) {
+      w.rg[i] = ineqValue(v, e, k, i) + v.s[i];
+      w.coef[i] = (mu_ - v.s[i] * v.z[i]) / w.sfact[i] + w.sig[i] * w.rg[i];
+    }
+    if (w.ng > 0) w.h.noalias() += ef.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
+    for (int j = 0; j < w.nb; ++j) w.h[w.bidx[j]] += w.bsgn[j] * w.coef[w.ng + j];
+    if (k < N) w.b = e.f - cur[k + 1].x;
+  }
+
+  // The elimination's row operations L applied to stage k's new constraint residuals
+  // [c; Gp_{k+1}' b + gp_{k+1}] (E's last column): the pivot rows' residuals, the propagated
+  // state-only rows' gp and the inconsistency of the rows that vanished.
+  void chordElimination(int k) {
+    Work& w = wk[k];
+    const int m = w.m;
+    const int nv = w.nv;  // E's affine column (nx at k = N)
+    if (m == 0) {
+      w.inconsistency = 0.0;
+      return;
+    }
+    auto e0 = w.etat.head(m);
+    e0.head(w.nc) = ev[k].c.head(w.nc);
+    if (k < N && w.m_next > 0) {
+      const Work& wn = wk[k + 1];
+      e0.segment(w.nc, w.m_next) = wn.gp.head(w.m_next);
+      e0.segment(w.nc, w.m_next).noalias() += wn.Gp.topRows(w.m_next) * w.b;
+    }
+    w.eta.head(m).noalias() = w.L.topLeftCorner(m, m) * e0;
+    for (int i = 0; i < m; ++i) w.E(i, nv) = w.eta[i];
+    w.gp.head(w.mk) = w.eta.segment(w.rho, w.mk);
+    w.inconsistency = 0.0;
+    for (int i = w.rho + w.mk; i < m; ++i)
+      w.inconsistency = std::max(w.inconsistency, std::abs(w.eta[i]));
+  }
+
+  // The backward recursion's affine parts for the current right-hand sides (condenseRhs):
+  // hg, E's residual column, the affine rows of W', Hp1t, Z' and Hr, then k and p. The same
+  // formulas as backward() restricted to the last row / column of the augmented matrices.
+  void chordBackward(const std::vector<Eval>& evf) {
+    {
+      Work& w = wk[N];
+      w.p = w.h;
+      chordElimination(N);
+    }
+    for (int k = N - 1; k >= 0; --k) {
+      Work& w = wk[k];
+      const Work& wn = wk[k + 1];
+      const int nv = w.nv, na = nv + 1, rho = w.rho, n2 = na - rho, nz = nu - rho, a = n2 - 1;
+      w.hg = w.h;
+      w.tx = wn.p;
+      w.tx.noalias() += wn.P * w.b;
+      addBAtransposeTimes(w, evf[k], w.tx, w.hg);
+      chordElimination(k);
+      const int* pidx = w.pidx.data();
+      for (int t = rho - 1; t >= 0; --t) {
+        double acc = -w.E(t, nv);
+        for (int r = t + 1; r < rho; ++r) acc -= w.E(t, r) * w.Wt(a, r);
+        w.Wt(a, t) = acc / w.E(t, t);
+      }
+      for (int t = 0; t < rho; ++t) w.Hp1t(nv, t) = w.hg[pidx[t]];
+      for (int t = 0; t < rho; ++t) {
+        double acc = w.Hp1t(nv, t);
+        for (int r = 0; r < rho; ++r) acc += 0.5 * w.Hp1t(r, t) * w.Wt(a, r);
+        w.Zt(a, t) = acc;
+      }
+      double* hr = rs.hr.data();
+      for (int j = 0; j < a; ++j) {
+        double acc = w.hg[pidx[rho + j]];
+        for (int t = 0; t < rho; ++t) acc += w.Zt(a, t) * w.Wt(j, t) + w.Wt(a, t) * w.Zt(j, t);
+        hr[j] = acc;
+      }
+      // k = -Ruu^-1 r_u (Kt's affine row), p = q + K' r_u
+      double* v1 = rs.v1.data();
+      for (int t = 0; t < nz; ++t) {
+        double acc = hr[t];
+        for (int r = 0; r < t; ++r) acc -= w.Lr(t, r) * v1[r];
+        v1[t] = acc / w.Lr(t, t);
+      }
+      for (int t = nz - 1; t >= 0; --t) {
+        double acc = -v1[t];
+        for (int r = t + 1; r < nz; ++r) acc -= w.Lr(r, t) * w.Kt(nx, r);
+        w.Kt(nx, t) = acc / w.Lr(t, t);
+      }
+      w.p = Eigen::Map<const VectorXd>(hr + nz, nx);
+      if (nz > 0) w.p.noalias() += w.Kt.topLeftCorner(nx, nz) * rs.hr.head(nz);
+    }
   }
 
   // Newton system at the current iterate (condensation, curvature, backward recursion), timed.
@@ -1008,7 +1132,15 @@ struct RiccatiIpmSolver::Impl {
 
   void newtonStep(const Eigen::Ref<const VectorXd>& dx0) {
     const auto t0 = Clock::now();
-    forward(dx0);
+    forward(dx0, chord_step ? evt : ev);
+    st.newton_time_s += seconds(t0, Clock::now());
+  }
+  // Right-hand sides and affine recursion of a chord step at the current iterate; the last
+  // factorisation's evaluation is in evt (solve() swaps ev and evt when it accepts a step).
+  void chordSystem(double mu_) {
+    const auto t0 = Clock::now();
+    for (int k = 0; k <= N; ++k) condenseRhs(k, mu_, evt);
+    chordBackward(evt);
     st.newton_time_s += seconds(t0, Clock::now());
   }
 
@@ -1030,7 +1162,9 @@ struct RiccatiIpmSolver::Impl {
   }
 
   // Forward pass: primal step and new multipliers, given dx0.
-  void forward(const Eigen::Ref<const VectorXd>& dx0) {
+  // Forward pass of the step; the Jacobians are those of `em` (the factorisation's).
+  void forward(const Eigen::Ref<const VectorXd>& dx0) { forward(dx0, ev); }
+  void forward(const Eigen::Ref<const VectorXd>& dx0, const std::vector<Eval>& em) {
     wk[0].dx = dx0;
     wk[0].nuv.head(wk[0].mk).setZero();
     for (int k = 0; k < N; ++k) {
@@ -1068,7 +1202,7 @@ struct RiccatiIpmSolver::Impl {
       }
       // state propagation and dynamics multiplier
       wn.dx = w.b;
-      addBATimes(w, ev[k], w.du, w.dx, wn.dx);
+      addBATimes(w, em[k], w.du, w.dx, wn.dx);
       wn.lamN = wn.p;
       wn.lamN.noalias() += wn.P * wn.dx;
       if (wn.mk > 0) wn.lamN.noalias() += wn.Gp.topRows(wn.mk).transpose() * wn.nuv.head(wn.mk);
@@ -1094,8 +1228,8 @@ struct RiccatiIpmSolver::Impl {
       const int n = ni(k);
       if (w.ng > 0) {
         auto dsg = w.ds.head(w.ng);
-        dsg.noalias() = ev[k].G.topRows(w.ng).rightCols(nx) * w.dx;
-        if (w.nu > 0) dsg.noalias() += ev[k].G.topRows(w.ng).leftCols(w.nu) * w.du;
+        dsg.noalias() = em[k].G.topRows(w.ng).rightCols(nx) * w.dx;
+        if (w.nu > 0) dsg.noalias() += em[k].G.topRows(w.ng).leftCols(w.nu) * w.du;
         dsg = -dsg;
       }
       for (int j = 0; j < w.nb; ++j) {
@@ -1105,7 +1239,10 @@ struct RiccatiIpmSolver::Impl {
       }
       for (int i = 0; i < n; ++i) {
         w.ds[i] -= w.rg[i];
-        w.dz[i] = mu / v.s[i] - v.z[i] - w.sig[i] * w.ds[i];
+        // chord step: the complementarity row linearised at the factorisation point (s_f, z_f),
+        // z_f ds + s_f dz = mu - s z
+        w.dz[i] = chord_step ? (mu - v.s[i] * v.z[i]) / w.sfact[i] - w.sig[i] * w.ds[i]
+                             : mu / v.s[i] - v.z[i] - w.sig[i] * w.ds[i];
       }
     }
   }
@@ -1283,6 +1420,7 @@ struct RiccatiIpmSolver::Impl {
   }
 
   SolverStatus finish(SolverStatus s, Clock::time_point t0, double best_err, double err) {
+    chord_step = false;
     if (s != SolverStatus::Solved && best_err < err) {
       copyVars(cur, best);
     }
@@ -1294,6 +1432,30 @@ struct RiccatiIpmSolver::Impl {
     st.barrier = mu;
     st.regularisations = nreg;
     return s;
+  }
+
+  // The Newton system of the last recursion and its step (debug hooks; allocates).
+  void dump(const VectorXd& dx0, NewtonSystemDump& out) const {
+    out = NewtonSystemDump{};
+    out.dx0 = dx0;
+    for (int k = 0; k <= N; ++k) {
+      const auto& w = wk[k];
+      const auto& e = ev[k];
+      out.H.push_back(Eigen::MatrixXd(w.H.selfadjointView<Eigen::Lower>()));
+      out.h.push_back(w.h);
+      if (k < N) {
+        out.A.push_back(e.BA.rightCols(nx));
+        out.B.push_back(e.BA.leftCols(w.nu));
+        out.b.push_back(w.b);
+      }
+      out.Cx.push_back(e.C.topRows(w.nc).rightCols(nx));
+      out.Cu.push_back(e.C.topRows(w.nc).leftCols(w.nu));
+      out.c.push_back(e.c.head(w.nc));
+      out.dx.push_back(w.dx);
+      out.du.push_back(w.du);
+      out.lam.push_back(w.lamN);
+      out.mu.push_back(w.muN.head(w.nc));
+    }
   }
 
   // -------------------------------------------------------------------------------------
@@ -1339,6 +1501,8 @@ struct RiccatiIpmSolver::Impl {
     double best_err = kInf, err = kInf;
     int ls_fail = 0, incons_count = 0;
     bool adaptive = opt.barrier == RiccatiIpmOptions::Barrier::Adaptive;
+    bool factor_fresh = false;  // the last step was a full Newton step (a chord step may follow)
+    chord_step = false;
     for (int iter = 0;; ++iter) {
       double primal, dual, c0, cmu, sd, sc, viol;
       residuals(mu, primal, dual, c0, cmu, sd, sc, viol);
@@ -1382,9 +1546,15 @@ struct RiccatiIpmSolver::Impl {
       if (iter >= opt.max_iterations) return finish(SolverStatus::MaxIterations, t0, best_err, err);
       if (seconds(t0, Clock::now()) > opt.time_limit_s)
         return finish(SolverStatus::TimeLimit, t0, best_err, err);
-      // Newton step
-      if (!newtonSystem(mu, opt.exact_hessian))
+      // Newton step, or a chord step on the last factorisation
+      chord_step = factor_fresh && err <= opt.chord_tol_factor * opt.tol;
+      if (chord_step) {
+        chordSystem(mu);
+        ++st.chord_steps;
+      } else if (!newtonSystem(mu, opt.exact_hessian)) {
         return finish(SolverStatus::NumericalFailure, t0, best_err, err);
+      }
+      factor_fresh = !chord_step;
       wk[0].tx = prob.x0 - cur[0].x;
       newtonStep(wk[0].tx);
       const double inc = inconsistency();
@@ -1436,8 +1606,14 @@ struct RiccatiIpmSolver::Impl {
             }
           }
         }
+        if (chord_step) break;  // a chord step is taken whole or not at all
         a *= 0.5;
         if (a < a_min) break;
+      }
+      if (!accepted && chord_step) {
+        --st.chord_steps;
+        chord_step = false;
+        continue;  // a full Newton step from the same iterate
       }
       if (!accepted && adaptive) {
         // fall back to the monotone strategy (Ipopt does the same) and retry from here
@@ -1470,8 +1646,9 @@ struct RiccatiIpmSolver::Impl {
       if (opt.print_level > 0)
         std::printf(
             "%3d mu %.1e th %.3e phi %.6e pr %.2e du %.2e co %.2e a %.2e az %.2e amax %.2e acc %d "
-            "dphi %.2e reg %d\n",
-            iter, mu, theta, phi, primal, dual, c0, a, az, amax, accepted ? 1 : 0, dphi, nreg);
+            "dphi %.2e reg %d chord %d\n",
+            iter, mu, theta, phi, primal, dual, c0, a, az, amax, accepted ? 1 : 0, dphi, nreg,
+            chord_step ? 1 : 0);
       acceptTrial(a, az, mu);
       std::swap(ev, evt);
       cost = c_t;
@@ -1482,6 +1659,7 @@ struct RiccatiIpmSolver::Impl {
   // -------------------------------------------------------------------------------------
   SolverStatus prepare() {
     const auto t0 = Clock::now();
+    chord_step = false;
     if (helper) helper->wake();
     prepared = false;
     st = SolverStats{};
@@ -1683,26 +1861,32 @@ bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
   if (!I.condense(mu, I.opt.exact_hessian) || !I.backward(0.0)) return false;
   const Eigen::VectorXd dx0 = I.prob.x0 - I.cur[0].x;
   I.forward(dx0);
-  const int N = I.N, nx = I.nx;
-  out = NewtonSystemDump{};
-  out.dx0 = dx0;
-  for (int k = 0; k <= N; ++k) {
+  I.dump(dx0, out);
+  return true;
+}
+
+bool RiccatiIpmSolver::debugChordStep(double mu, NewtonSystemDump& out) {
+  Impl& I = *impl_;
+  if (!I.have_guess || I.prob.check() != ProblemCheck::Ok || !I.setup()) return false;
+  I.evt = I.ev;  // the factorisation's evaluation
+  if (!I.evaluate(I.cur, I.ev, true)) return false;
+  I.mu = mu;
+  double primal, dual, c0, cmu, sd, sc, viol;
+  I.residuals(mu, primal, dual, c0, cmu, sd, sc, viol);
+  I.chordSystem(mu);
+  const Eigen::VectorXd dx0 = I.prob.x0 - I.cur[0].x;
+  I.chord_step = true;
+  I.forward(dx0, I.evt);
+  I.chord_step = false;
+  I.dump(dx0, out);
+  for (int k = 0; k < I.N; ++k) {  // the factorisation's Jacobians
+    out.A[k] = I.evt[k].BA.rightCols(I.nx);
+    out.B[k] = I.evt[k].BA.leftCols(I.wk[k].nu);
+  }
+  for (int k = 0; k <= I.N; ++k) {
     const auto& w = I.wk[k];
-    const auto& e = I.ev[k];
-    out.H.push_back(Eigen::MatrixXd(w.H.selfadjointView<Eigen::Lower>()));
-    out.h.push_back(w.h);
-    if (k < N) {
-      out.A.push_back(e.BA.rightCols(nx));
-      out.B.push_back(e.BA.leftCols(w.nu));
-      out.b.push_back(w.b);
-    }
-    out.Cx.push_back(e.C.topRows(w.nc).rightCols(nx));
-    out.Cu.push_back(e.C.topRows(w.nc).leftCols(w.nu));
-    out.c.push_back(e.c.head(w.nc));
-    out.dx.push_back(w.dx);
-    out.du.push_back(w.du);
-    out.lam.push_back(w.lamN);
-    out.mu.push_back(w.muN.head(w.nc));
+    out.Cx[k] = I.evt[k].C.topRows(w.nc).rightCols(I.nx);
+    out.Cu[k] = I.evt[k].C.topRows(w.nc).leftCols(w.nu);
   }
   return true;
 }

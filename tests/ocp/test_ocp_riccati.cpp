@@ -148,6 +148,60 @@ void checkNewtonStep(OcpProblem& p, bool multipliers) {
   }
 }
 
+// The largest entry-wise difference of two step dumps, relative to the step's size (dx, du)
+// and the multipliers' (lam, mu).
+double stepDifference(const NewtonSystemDump& a, const NewtonSystemDump& b, int N) {
+  double sx = 1.0, sl = 1.0, dx = 0.0, dl = 0.0;
+  for (int k = 0; k <= N; ++k) {
+    sx = std::max({sx, a.dx[k].lpNorm<Eigen::Infinity>(), a.du[k].lpNorm<Eigen::Infinity>()});
+    sl = std::max(sl, a.lam[k].lpNorm<Eigen::Infinity>());
+    dx = std::max({dx, (a.dx[k] - b.dx[k]).lpNorm<Eigen::Infinity>(),
+                   (a.du[k] - b.du[k]).lpNorm<Eigen::Infinity>()});
+    dl = std::max(dl, (a.lam[k] - b.lam[k]).lpNorm<Eigen::Infinity>());
+    if (a.mu[k].size()) {
+      sl = std::max(sl, a.mu[k].lpNorm<Eigen::Infinity>());
+      dl = std::max(dl, (a.mu[k] - b.mu[k]).lpNorm<Eigen::Infinity>());
+    }
+  }
+  return std::max(dx / sx, dl / sl);
+}
+
+// A chord step (RiccatiIpmOptions::chord_tol_factor) reuses the last factorisation: at the
+// factorisation point it must be the Newton step, and at another point it must solve the
+// factorisation's KKT system with that point's residuals (checked against a dense solve).
+void checkChordStep(OcpProblem& p) {
+  RiccatiIpmSolver solver(p);
+  OcpSolution guess(p);
+  std::srand(5);
+  for (int k = 0; k <= p.N(); ++k) {
+    guess.x[k] = p.x0 + 0.01 * Eigen::VectorXd::Random(p.nx());
+    if (k < p.N()) guess.u[k] = p.cost[k].u_ref + 0.1 * Eigen::VectorXd::Random(p.nu());
+  }
+  solver.setInitialGuess(guess);
+  NewtonSystemDump newton, chord;
+  ASSERT_TRUE(solver.debugNewtonStep(0.1, newton));
+  ASSERT_TRUE(solver.debugChordStep(0.1, chord));
+  EXPECT_LE(stepDifference(newton, chord, p.N()), 1e-10) << "chord at the factorisation point";
+
+  // another point (other multipliers too): the factorisation's matrices, the new residuals
+  for (int k = 0; k <= p.N(); ++k) {
+    guess.x[k] += 0.005 * Eigen::VectorXd::Random(p.nx());
+    if (k < p.N()) guess.u[k] += 0.05 * Eigen::VectorXd::Random(p.nu());
+    guess.lam[k] = Eigen::VectorXd::Random(p.nx());
+  }
+  solver.setInitialGuess(guess);
+  ASSERT_TRUE(solver.debugChordStep(0.1, chord));
+  double dh = 0.0;
+  for (int k = 0; k <= p.N(); ++k) {
+    EXPECT_LE((chord.H[k] - newton.H[k]).lpNorm<Eigen::Infinity>(), 0.0) << "H stage " << k;
+    dh = std::max(dh, (chord.h[k] - newton.h[k]).lpNorm<Eigen::Infinity>());
+  }
+  EXPECT_GT(dh, 1e-3) << "the right-hand side did not change";
+  NewtonSystemDump dense = chord;
+  denseKkt(chord, p.N(), p.nx(), p.nu(), dense.dx, dense.du, dense.lam, dense.mu);
+  EXPECT_LE(stepDifference(dense, chord, p.N()), 1e-9) << "chord step vs dense KKT solve";
+}
+
 }  // namespace
 
 TEST(OcpModels, WheeledPlanarJacobiansMatchFiniteDifferences) {
@@ -293,4 +347,14 @@ TEST(RiccatiIpm, SparseDynamicsProductsEqualDense) {
       dx = std::max(dx, (dense.solution().x[k] - sparse.solution().x[k]).lpNorm<Eigen::Infinity>());
     EXPECT_LE(dx, 1e-6);
   }
+}
+
+TEST(RiccatiIpm, ChordStepReusesTheFactorisationWheeled) {
+  OcpProblem p = WheeledPlanarModel::makeProblem(30);
+  checkChordStep(p);
+}
+
+TEST(RiccatiIpm, ChordStepReusesTheFactorisationChain) {
+  OcpProblem p = MassChainModel::makeProblem(12);
+  checkChordStep(p);
 }

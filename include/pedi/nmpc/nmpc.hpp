@@ -55,6 +55,7 @@ struct NmpcStats {
   /// Split of solver_time_s (Riccati IPM; 0 for Ipopt): model values and Jacobians,
   /// constraint curvature, Newton system (condensation, recursion, forward pass).
   double model_time_s = 0.0, hessian_time_s = 0.0, newton_time_s = 0.0;
+  int chord_steps = 0;  ///< of `iterations`, those on the previous factorisation (Riccati IPM)
   ocp::SolverStatus solver_status = ocp::SolverStatus::InvalidInput;
   bool warm_started = false;
 };

@@ -27,6 +27,7 @@ struct SolverStats {
   double solve_time_s = 0.0;
   double barrier = 0.0;     ///< final barrier parameter (interior-point back ends)
   int regularisations = 0;  ///< inertia corrections done (Riccati IPM)
+  int chord_steps = 0;      ///< iterations that reused the previous factorisation (Riccati IPM)
   // Where solve_time_s went (Riccati IPM; as acados' time_lin / time_qp): the rest is the
   // line search's bookkeeping, residuals and setup.
   double model_time_s = 0.0;    ///< stage-model values and Jacobians (line-search trials too)

@@ -35,6 +35,12 @@ struct RiccatiIpmOptions : CommonSolverOptions {
   /// warm iterate, clipped to [max(mu_min, tol/10), mu_init_warm].
   bool warm_barrier_from_complementarity = true;
   bool rti_exact_hessian = false;  ///< prepare(): exact Hessian (else Gauss-Newton, convex)
+  /// Chord (simplified Newton) step: right after a full Newton step, when the KKT error is at
+  /// most chord_tol_factor * tol, the next step reuses that step's factorisation with the new
+  /// residuals (no Hessian, no matrix recursion: matrix-vector products per stage). Near a
+  /// solution it contracts about as much as a Newton step; one the line search does not accept
+  /// at its first trial is dropped for a full Newton step. 0 disables.
+  double chord_tol_factor = 100.0;
   /// Products with [B A] use StageModel::dynamicsSparsity() (read once, at construction) when
   /// its density is below this; 0 disables (always dense).
   double sparse_dynamics_density = 0.5;
@@ -93,6 +99,11 @@ class RiccatiIpmSolver final : public OcpSolver {
   /// Test/diagnostic hook: linearises at the current guess with barrier parameter mu, runs the
   /// recursion and copies the Newton system and its solution out (allocates; not real-time).
   bool debugNewtonStep(double mu, NewtonSystemDump& out);
+  /// Test/diagnostic hook: a chord step at the current guess on the factorisation made by the
+  /// last debugNewtonStep() (whose evaluation it keeps), copied out as debugNewtonStep() does;
+  /// h, b, c and dx0 are the chord step's right-hand sides, H, A, B, Cx, Cu the factorisation's.
+  /// Allocates; not real-time.
+  bool debugChordStep(double mu, NewtonSystemDump& out);
 
  private:
   struct Impl;
