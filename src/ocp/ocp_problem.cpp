@@ -15,12 +15,17 @@ bool finite(const Eigen::DenseBase<D>& m) {
   // is reported as non-finite, the safe side)
   return std::isfinite(m.sum());
 }
-template <class D>
-bool noNan(const Eigen::DenseBase<D>& m) {
-  for (Eigen::Index j = 0; j < m.cols(); ++j)
-    for (Eigen::Index i = 0; i < m.rows(); ++i)
-      if (std::isnan(m(i, j))) return false;
-  return true;
+// Bounds [lb, ub] of one vector: NaN, lb > ub, lb = +inf or ub = -inf. One branch-free pass
+// (what a per-tick check can afford; NaN fails both comparisons, hence the explicit test).
+ProblemCheck checkBounds(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub) {
+  bool nan = false, bad = false;
+  for (Eigen::Index i = 0; i < lb.size(); ++i) {
+    const double l = lb[i], u = ub[i];
+    nan |= (l != l) | (u != u);
+    bad |= (l > u) | (l == kInf) | (u == -kInf);
+  }
+  if (nan) return ProblemCheck::NonFinite;
+  return bad ? ProblemCheck::InconsistentBounds : ProblemCheck::Ok;
 }
 }  // namespace
 
@@ -107,17 +112,14 @@ ProblemCheck OcpProblem::check() const {
   for (int k = 0; k <= N_; ++k) {
     const StageCost& c = cost[k];
     if (!finite(c.Q) || !finite(c.R) || !finite(c.M) || !finite(c.x_ref) || !finite(c.u_ref) ||
-        !finite(c.q) || !finite(c.r) || !noNan(x_lb[k]) || !noNan(x_ub[k]))
+        !finite(c.q) || !finite(c.r))
       return ProblemCheck::NonFinite;
-    if ((x_lb[k].array() > x_ub[k].array()).any() || (x_lb[k].array() == kInf).any() ||
-        (x_ub[k].array() == -kInf).any())
-      return ProblemCheck::InconsistentBounds;
-    if (k < N_) {
-      if (!noNan(u_lb[k]) || !noNan(u_ub[k])) return ProblemCheck::NonFinite;
-      if ((u_lb[k].array() > u_ub[k].array()).any() || (u_lb[k].array() == kInf).any() ||
-          (u_ub[k].array() == -kInf).any())
-        return ProblemCheck::InconsistentBounds;
-    }
+    const ProblemCheck bx = checkBounds(x_lb[k], x_ub[k]);
+    const ProblemCheck bu = k < N_ ? checkBounds(u_lb[k], u_ub[k]) : ProblemCheck::Ok;
+    if (bx == ProblemCheck::NonFinite || bu == ProblemCheck::NonFinite)
+      return ProblemCheck::NonFinite;
+    if (bx != ProblemCheck::Ok) return bx;
+    if (bu != ProblemCheck::Ok) return bu;
   }
   return ProblemCheck::Ok;
 }

@@ -6,7 +6,9 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <limits>
 #include <utility>
 
@@ -38,6 +40,32 @@ constexpr bool kCholeskyProduct = true;
 #else
 #define PEDI_HOT_CLONES inline
 #endif
+
+// Non-zero iff one of x[0, n) is not +-0 (NaN included): the OR of their bit patterns without
+// the sign bit. Integer ORs vectorise where a floating-point test would not.
+inline std::uint64_t nonZeroBits(const double* x, Eigen::Index n) {
+  std::uint64_t acc = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::uint64_t b;
+    std::memcpy(&b, x + i, sizeof b);
+    acc |= b;
+  }
+  return acc << 1;
+}
+// True when every entry of A off the diagonal (skip_diagonal = false: every entry) is an exact
+// zero (setup() tests the cost Hessian of every stage at every solve).
+bool zeroOffDiagonal(const MatrixXd& A, bool skip_diagonal = true) {
+  std::uint64_t acc = 0;
+  for (Eigen::Index j = 0; j < A.cols(); ++j) {
+    const double* c = A.col(j).data();
+    if (skip_diagonal && j < A.rows()) {
+      acc |= nonZeroBits(c, j) | nonZeroBits(c + j + 1, A.rows() - j - 1);
+    } else {
+      acc |= nonZeroBits(c, A.rows());
+    }
+  }
+  return acc == 0;
+}
 
 // y[0, n) += a x[0, n). A raw loop on purpose: at the lengths in this recursion (5-45) the
 // per-expression overhead of an Eigen block operation costs more than the arithmetic (and a
@@ -381,9 +409,8 @@ struct RiccatiIpmSolver::Impl {
       // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
       w.hdiag.head(w.nu) = c.R.diagonal();
       w.hdiag.tail(nx) = c.Q.diagonal();
-      w.hcost_diagonal = (c.R.array() != 0.0).count() == (c.R.diagonal().array() != 0.0).count() &&
-                         (c.Q.array() != 0.0).count() == (c.Q.diagonal().array() != 0.0).count() &&
-                         (c.M.array() == 0.0).all();
+      w.hcost_diagonal =
+          zeroOffDiagonal(c.R) && zeroOffDiagonal(c.Q) && zeroOffDiagonal(c.M, false);
       w.wref.head(w.nu) = c.u_ref;
       w.wref.tail(nx) = c.x_ref;
       w.lin.head(w.nu) = c.r;
