@@ -194,7 +194,8 @@ TEST(NmpcRti, PrepareFeedbackTracksTheFullSolve) {
 }
 
 namespace {
-void checkNoAllocation(Instance inst, int threads = 1) {
+// Adds the chord steps of the counted warm solve to `chords`.
+void checkNoAllocation(Instance inst, int& chords, int threads = 1) {
   {
     NmpcConfig cfg = baseConfig(inst);
     cfg.riccati.num_threads = threads;
@@ -210,6 +211,7 @@ void checkNoAllocation(Instance inst, int threads = 1) {
     test::AllocationCounter counter;
     const NmpcStatus st_solve = nmpc.solve(next.x0, next.ref, next.schedule).status;
     const std::size_t n_solve = counter.count();
+    chords += nmpc.solution().stats.chord_steps;
     counter.reset();
     nmpc.prepare(next.ref, next.schedule);
     const NmpcStatus st_rti = nmpc.feedback(next.x0).status;
@@ -229,11 +231,13 @@ void checkNoAllocation(Instance inst, int threads = 1) {
 
 TEST(NmpcAllocation, SolvePrepareFeedbackDoNotAllocate) {
   if (!test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
-  checkNoAllocation(Instance::StanceForward);
-  checkNoAllocation(Instance::LateralStep);
+  int chords = 0;
+  checkNoAllocation(Instance::StanceForward, chords);
+  checkNoAllocation(Instance::LateralStep, chords);
   // the warm TRBO step backtracks in the line search (function-only evaluations)
-  checkNoAllocation(Instance::TrboPush);
+  checkNoAllocation(Instance::TrboPush, chords);
   // with the helper thread (the counter sees every thread's allocations)
-  checkNoAllocation(Instance::StanceForward, 2);
-  checkNoAllocation(Instance::TrboPush, 2);
+  checkNoAllocation(Instance::StanceForward, chords, 2);
+  checkNoAllocation(Instance::TrboPush, chords, 2);
+  EXPECT_GT(chords, 0) << "no counted solve took a chord step";
 }
