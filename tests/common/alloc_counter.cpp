@@ -19,8 +19,9 @@ std::atomic<std::size_t> g_allocations{0};
 #ifdef PEDI_ASAN
 // Under ASan, malloc is the sanitizer's; it offers hooks instead of interposition. Declared
 // here because GCC does not ship <sanitizer/allocator_interface.h>.
-extern "C" int __sanitizer_install_malloc_and_free_hooks(
-    void (*malloc_hook)(const volatile void*, size_t), void (*free_hook)(const volatile void*));
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*,
+                                                                             size_t),
+                                                         void (*free_hook)(const volatile void*));
 namespace {
 void onMalloc(const volatile void*, size_t) {
   g_allocations.fetch_add(1, std::memory_order_relaxed);
