@@ -51,6 +51,8 @@ set_target_properties(pedipulation PROPERTIES VERSION ${PROJECT_VERSION} SOVERSI
 target_include_directories(pedipulation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# internal headers shared by the sources (src/common/)
+target_include_directories(pedipulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Public headers need Eigen only; every other dependency stays behind the shared library.
 target_link_libraries(pedipulation
   PUBLIC Eigen3::Eigen

@@ -1,8 +1,13 @@
 #include "pedi/ocp/ocp_problem.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
+
+#include "common/target_clones.hpp"
 
 namespace pedi::ocp {
 
@@ -26,6 +31,27 @@ ProblemCheck checkBounds(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub) {
   }
   if (nan) return ProblemCheck::NonFinite;
   return bad ? ProblemCheck::InconsistentBounds : ProblemCheck::Ok;
+}
+// How many of x[0, n) are not +-0 (NaN included): the bit patterns without the sign bit,
+// compared as integers. Vectorised in the x86-64-v3 clone (64-bit lane compares need SSE4.1),
+// where Eigen's count() of a floating comparison is a scalar loop.
+PEDI_HOT_CLONES Eigen::Index nonZeroCount(const double* x, Eigen::Index n) {
+  Eigen::Index count = 0;
+  for (Eigen::Index i = 0; i < n; ++i) {
+    std::uint64_t b;
+    std::memcpy(&b, x + i, sizeof b);
+    count += (b << 1) != 0;
+  }
+  return count;
+}
+// True when every entry of A off the diagonal (skip_diagonal = false: every entry) is an exact
+// zero (the solvers test the cost Hessian of every stage at every call): one pass over the
+// storage, the diagonal's non-zeros subtracted.
+bool zeroOffDiagonal(const Eigen::MatrixXd& A, bool skip_diagonal = true) {
+  Eigen::Index count = nonZeroCount(A.data(), A.size());
+  if (skip_diagonal)
+    for (Eigen::Index j = 0; j < std::min(A.rows(), A.cols()); ++j) count -= A(j, j) != 0.0;
+  return count == 0;
 }
 }  // namespace
 
@@ -92,7 +118,7 @@ void OcpProblem::setInputBounds(const Eigen::VectorXd& lb, const Eigen::VectorXd
   }
 }
 
-ProblemCheck OcpProblem::check() const {
+ProblemCheck OcpProblem::check(std::vector<char>* diagonal_cost) const {
   if (static_cast<int>(cost.size()) != N_ + 1 || static_cast<int>(u_lb.size()) != N_ ||
       static_cast<int>(u_ub.size()) != N_ || static_cast<int>(x_lb.size()) != N_ + 1 ||
       static_cast<int>(x_ub.size()) != N_ + 1 || x0.size() != nx_)
@@ -114,6 +140,9 @@ ProblemCheck OcpProblem::check() const {
     if (!finite(c.Q) || !finite(c.R) || !finite(c.M) || !finite(c.x_ref) || !finite(c.u_ref) ||
         !finite(c.q) || !finite(c.r))
       return ProblemCheck::NonFinite;
+    if (diagonal_cost && static_cast<int>(diagonal_cost->size()) == N_ + 1)
+      (*diagonal_cost)[k] =
+          zeroOffDiagonal(c.R) && zeroOffDiagonal(c.Q) && zeroOffDiagonal(c.M, false);
     const ProblemCheck bx = checkBounds(x_lb[k], x_ub[k]);
     const ProblemCheck bu = k < N_ ? checkBounds(u_lb[k], u_ub[k]) : ProblemCheck::Ok;
     if (bx == ProblemCheck::NonFinite || bu == ProblemCheck::NonFinite)

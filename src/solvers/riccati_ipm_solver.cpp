@@ -12,6 +12,7 @@
 #include <limits>
 #include <utility>
 
+#include "common/target_clones.hpp"
 #include "helper_thread.hpp"
 
 namespace pedi::ocp {
@@ -31,41 +32,8 @@ constexpr bool kCholeskyProduct = false;
 constexpr bool kCholeskyProduct = true;
 #endif
 
-// The recursion's multi-axpy is also compiled for x86-64-v3 (AVX2, FMA) and picked at load time
-// (GCC function multiversioning): a default build runs on any x86-64 and still gets the wider
-// vectors where the CPU has them (-15 % backward-recursion cycles on the AVX-512 Xeon). Builds
-// that already target AVX2 (PEDI_NATIVE) need no clones.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
-#define PEDI_HOT_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define PEDI_HOT_CLONES inline
-#endif
-
-// Non-zero iff one of x[0, n) is not +-0 (NaN included): the OR of their bit patterns without
-// the sign bit. Integer ORs vectorise where a floating-point test would not.
-inline std::uint64_t nonZeroBits(const double* x, Eigen::Index n) {
-  std::uint64_t acc = 0;
-  for (Eigen::Index i = 0; i < n; ++i) {
-    std::uint64_t b;
-    std::memcpy(&b, x + i, sizeof b);
-    acc |= b;
-  }
-  return acc << 1;
-}
-// True when every entry of A off the diagonal (skip_diagonal = false: every entry) is an exact
-// zero (setup() tests the cost Hessian of every stage at every solve).
-bool zeroOffDiagonal(const MatrixXd& A, bool skip_diagonal = true) {
-  std::uint64_t acc = 0;
-  for (Eigen::Index j = 0; j < A.cols(); ++j) {
-    const double* c = A.col(j).data();
-    if (skip_diagonal && j < A.rows()) {
-      acc |= nonZeroBits(c, j) | nonZeroBits(c + j + 1, A.rows() - j - 1);
-    } else {
-      acc |= nonZeroBits(c, A.rows());
-    }
-  }
-  return acc == 0;
-}
+// The recursion's multi-axpy carries x86-64-v3 clones (common/target_clones.hpp): -15 %
+// backward-recursion cycles on the AVX-512 Xeon in a default build.
 
 // y[0, n) += a x[0, n). A raw loop on purpose: at the lengths in this recursion (5-45) the
 // per-expression overhead of an Eigen block operation costs more than the arithmetic (and a
@@ -213,7 +181,8 @@ struct RiccatiIpmSolver::Impl {
   SolverStats st;
   SolverStatus status = SolverStatus::InvalidInput;
   bool have_guess = false;
-  bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
+  std::vector<char> cost_diagonal;  // per stage, from checkProblem()
+  bool rti_cold = false;            // prepare(): no guess before this call, slacks initialised cold
   bool have_duals = false;
   bool prepared = false;
   bool chord_step = false;  // the step in wk is a chord step (forward's dz)
@@ -247,6 +216,7 @@ struct RiccatiIpmSolver::Impl {
     ev.resize(N + 1);
     evt.resize(N + 1);
     wk.resize(N + 1);
+    cost_diagonal.assign(N + 1, 0);
     empty_u.resize(0);
     for (int k = 0; k <= N; ++k) {
       Work& w = wk[k];
@@ -373,6 +343,10 @@ struct RiccatiIpmSolver::Impl {
     }
   }
 
+  // The problem's data check, which also finds the stages whose cost Hessian is diagonal (in
+  // the same pass over the weights: the solver's working set evicts them between calls).
+  bool checkProblem() { return prob.check(&cost_diagonal) == ProblemCheck::Ok; }
+
   // ---------------------------------------------------------------------------------------
   // Per-solve setup: active sizes, bound rows, cost Hessian. Returns false on a size problem.
   // with_cost = false: only the sizes and bound rows (what setInitialGuess() needs to place the
@@ -407,10 +381,10 @@ struct RiccatiIpmSolver::Impl {
       const StageCost& c = prob.cost[k];
       // The cost Hessian [R M'; M Q] is read from prob.cost where needed (not copied here);
       // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
+      // Must follow checkProblem().
       w.hdiag.head(w.nu) = c.R.diagonal();
       w.hdiag.tail(nx) = c.Q.diagonal();
-      w.hcost_diagonal =
-          zeroOffDiagonal(c.R) && zeroOffDiagonal(c.Q) && zeroOffDiagonal(c.M, false);
+      w.hcost_diagonal = cost_diagonal[k] != 0;  // from checkProblem()
       w.wref.head(w.nu) = c.u_ref;
       w.wref.tail(nx) = c.x_ref;
       w.lin.head(w.nu) = c.r;
@@ -1492,7 +1466,7 @@ struct RiccatiIpmSolver::Impl {
     st = SolverStats{};
     nreg = 0;
     prepared = false;
-    if (prob.check() != ProblemCheck::Ok) return invalid();
+    if (!checkProblem()) return invalid();
     if (!setup()) return invalid();
     const bool warm = have_guess;
     for (int k = 0; k <= N; ++k)
@@ -1690,7 +1664,7 @@ struct RiccatiIpmSolver::Impl {
     if (helper) helper->wake();
     prepared = false;
     st = SolverStats{};
-    if (prob.check() != ProblemCheck::Ok) return invalid();
+    if (!checkProblem()) return invalid();
     if (!setup()) return invalid();
     if (!have_guess) {
       coldStart();
@@ -1877,7 +1851,7 @@ SolverStatus RiccatiIpmSolver::feedback(const Eigen::Ref<const Eigen::VectorXd>&
 
 bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
   Impl& I = *impl_;
-  if (I.prob.check() != ProblemCheck::Ok || !I.setup()) return false;
+  if (!I.checkProblem() || !I.setup()) return false;
   if (!I.have_guess) I.coldStart();
   if (!I.evaluate(I.cur, I.ev, true)) return false;
   if (!I.have_guess) {
@@ -1894,7 +1868,7 @@ bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
 
 bool RiccatiIpmSolver::debugChordStep(double mu, NewtonSystemDump& out) {
   Impl& I = *impl_;
-  if (!I.have_guess || I.prob.check() != ProblemCheck::Ok || !I.setup()) return false;
+  if (!I.have_guess || !I.checkProblem() || !I.setup()) return false;
   I.evt = I.ev;  // the factorisation's evaluation
   if (!I.evaluate(I.cur, I.ev, true)) return false;
   I.mu = mu;

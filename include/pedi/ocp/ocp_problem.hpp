@@ -69,8 +69,11 @@ class OcpProblem {
   void setStateReference(const Eigen::VectorXd& x_ref);                       ///< all stages 0..N
   void setInputBounds(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub);  ///< all stages
 
-  /// Checks sizes, finiteness and bound consistency. Does not allocate.
-  ProblemCheck check() const;
+  /// Checks sizes, finiteness and bound consistency. Does not allocate. With `diagonal_cost`
+  /// (N+1 entries; left alone otherwise), also records per stage whether the cost Hessian
+  /// [R M'; M Q] is diagonal (exact zeros off the diagonal, M = 0), in the same pass over the
+  /// weights (a solver needs both per call).
+  ProblemCheck check(std::vector<char>* diagonal_cost = nullptr) const;
 
   /// Objective value at a trajectory (x: N+1 states, u: N inputs).
   double objective(const std::vector<Eigen::VectorXd>& x,
