@@ -217,6 +217,7 @@ struct RiccatiIpmSolver::Impl {
     evt.resize(N + 1);
     wk.resize(N + 1);
     cost_diagonal.assign(N + 1, 0);
+    measures.resize(N + 1);
     empty_u.resize(0);
     for (int k = 0; k <= N; ++k) {
       Work& w = wk[k];
@@ -522,27 +523,56 @@ struct RiccatiIpmSolver::Impl {
 
   // Constraint violation (l1) and barrier objective.
   void meritValues(const std::vector<Vars>& v, const std::vector<Eval>& es, double mu_,
-                   double& theta, double& phi, double& cost) const {
+                   double& theta, double& phi, double& cost) {
+    forEachStage([&](int k) {
+      StageMeasures& r = measures[k];
+      const Work& w = wk[k];
+      const Eval& e = es[k];
+      const Vars& vk = v[k];
+      r.cost = e.cost;
+      r.theta = 0.0;
+      if (k < N) r.theta += (e.f - v[k + 1].x).lpNorm<1>();
+      if (w.nc > 0) r.theta += e.c.head(w.nc).lpNorm<1>();
+      const int n = ni(k);
+      for (int i = 0; i < n; ++i) r.theta += std::abs(ineqValue(vk, e, k, i) + vk.s[i]);
+      r.log_s = sumLog(vk.s.data(), n);
+    });
     theta = (v[0].x - prob.x0).lpNorm<1>();
     phi = 0.0;
     cost = 0.0;
     for (int k = 0; k <= N; ++k) {
-      const Work& w = wk[k];
-      const Eval& e = es[k];
-      const Vars& vk = v[k];
-      cost += e.cost;
-      if (k < N) theta += (e.f - v[k + 1].x).lpNorm<1>();
-      if (w.nc > 0) theta += e.c.head(w.nc).lpNorm<1>();
-      const int n = ni(k);
-      for (int i = 0; i < n; ++i) theta += std::abs(ineqValue(vk, e, k, i) + vk.s[i]);
-      phi -= sumLog(vk.s.data(), n);
+      cost += measures[k].cost;
+      theta += measures[k].theta;
+      phi -= measures[k].log_s;
     }
     phi = cost + mu_ * phi;
   }
 
   // KKT residuals at the current iterate (needs ev with Jacobians).
+  // Stage k's share of residuals() / meritValues(); summed (in stage order) or maximised over
+  // the stages afterwards, so that the helper can take half of the stages with the same result.
+  struct StageMeasures {
+    double primal = 0.0, viol = 0.0, dual = 0.0, compl0 = 0.0, complmu = 0.0;
+    double sum_z = 0.0, sum_mult = 0.0;
+    int n_z = 0, n_mult = 0;
+    double theta = 0.0, log_s = 0.0, cost = 0.0;  // merit
+  };
+  std::vector<StageMeasures> measures;  // N+1 (constructor)
+
+  // f(k) for every stage: on both threads when there is a helper (stage-local work only).
+  template <class F>
+  void forEachStage(F&& f) {
+    if (helper) {
+      helper->forEach(N + 1, f);
+    } else {
+      for (int k = 0; k <= N; ++k) f(k);
+    }
+  }
+
+  // KKT residuals at the current iterate; leaves each stage's Lagrangian gradient in wk[k].dwr.
   void residuals(double mu_, double& primal, double& dual, double& compl0, double& complmu,
                  double& sd, double& sc, double& max_viol) {
+    forEachStage([&](int k) { stageResiduals(k, mu_, measures[k]); });
     primal = (cur[0].x - prob.x0).lpNorm<Eigen::Infinity>();
     max_viol = primal;
     dual = 0.0;
@@ -551,54 +581,67 @@ struct RiccatiIpmSolver::Impl {
     double sum_mult = 0.0, sum_z = 0.0;
     int n_mult = 0, n_z = 0;
     for (int k = 0; k <= N; ++k) {
-      Work& w = wk[k];
-      const Eval& e = ev[k];
-      const Vars& v = cur[k];
-      if (k < N) {
-        const double d = (e.f - cur[k + 1].x).lpNorm<Eigen::Infinity>();
-        primal = std::max(primal, d);
-        max_viol = std::max(max_viol, d);
-      }
-      if (w.nc > 0) {
-        const double d = e.c.head(w.nc).lpNorm<Eigen::Infinity>();
-        primal = std::max(primal, d);
-        max_viol = std::max(max_viol, d);
-      }
-      // Lagrangian gradient in [u; x]
-      w.dwr = e.gradf;
-      if (k < N) addBAtransposeTimes(w, e, cur[k + 1].lam, w.dwr);
-      w.dwr.tail(nx) -= v.lam;
-      if (w.nc > 0) w.dwr.noalias() += e.C.topRows(w.nc).transpose() * v.mu.head(w.nc);
-      if (w.ng > 0) w.dwr.noalias() += e.G.topRows(w.ng).transpose() * v.z.head(w.ng);
-      for (int j = 0; j < w.nb; ++j) w.dwr[w.bidx[j]] += w.bsgn[j] * v.z[w.ng + j];
-      if (k == 0) {
-        // lam_0, the multiplier of x_0 = x0, appears in no other equation: take the value that
-        // makes the x_0-gradient vanish (the primal iterate and the other multipliers are
-        // unchanged; the Newton step's lam_0 is only accurate to first order)
-        cur[0].lam += w.dwr.tail(nx);
-        w.dwr.tail(nx).setZero();
-      }
-      if (opt.print_level > 1 && w.dwr.lpNorm<Eigen::Infinity>() > dual) {
-        Eigen::Index im;
-        w.dwr.cwiseAbs().maxCoeff(&im);
-        std::printf("   dual max stage %d comp %d val %.3e\n", k, int(im), w.dwr[im]);
-      }
-      dual = std::max(dual, w.dwr.lpNorm<Eigen::Infinity>());
-      for (int i = 0; i < ni(k); ++i) {
-        const double gi = ineqValue(v, e, k, i);
-        primal = std::max(primal, std::abs(gi + v.s[i]));
-        max_viol = std::max(max_viol, gi);
-        compl0 = std::max(compl0, v.s[i] * v.z[i]);
-        complmu = std::max(complmu, std::abs(v.s[i] * v.z[i] - mu_));
-        sum_z += std::abs(v.z[i]);
-        ++n_z;
-      }
-      sum_mult += v.lam.lpNorm<1>() + v.mu.head(w.nc).lpNorm<1>();
-      n_mult += nx + w.nc;
+      const StageMeasures& r = measures[k];
+      primal = std::max(primal, r.primal);
+      max_viol = std::max(max_viol, r.viol);
+      dual = std::max(dual, r.dual);
+      compl0 = std::max(compl0, r.compl0);
+      complmu = std::max(complmu, r.complmu);
+      sum_z += r.sum_z;
+      sum_mult += r.sum_mult;
+      n_z += r.n_z;
+      n_mult += r.n_mult;
     }
     const double smax = 100.0;
     sd = std::max(smax, (sum_mult + sum_z) / std::max(1, n_mult + n_z)) / smax;
     sc = std::max(smax, sum_z / std::max(1, n_z)) / smax;
+  }
+  void stageResiduals(int k, double mu_, StageMeasures& r) {
+    r = StageMeasures{};
+    Work& w = wk[k];
+    const Eval& e = ev[k];
+    const Vars& v = cur[k];
+    if (k < N) {
+      const double d = (e.f - cur[k + 1].x).lpNorm<Eigen::Infinity>();
+      r.primal = std::max(r.primal, d);
+      r.viol = std::max(r.viol, d);
+    }
+    if (w.nc > 0) {
+      const double d = e.c.head(w.nc).lpNorm<Eigen::Infinity>();
+      r.primal = std::max(r.primal, d);
+      r.viol = std::max(r.viol, d);
+    }
+    // Lagrangian gradient in [u; x]
+    w.dwr = e.gradf;
+    if (k < N) addBAtransposeTimes(w, e, cur[k + 1].lam, w.dwr);
+    w.dwr.tail(nx) -= v.lam;
+    if (w.nc > 0) w.dwr.noalias() += e.C.topRows(w.nc).transpose() * v.mu.head(w.nc);
+    if (w.ng > 0) w.dwr.noalias() += e.G.topRows(w.ng).transpose() * v.z.head(w.ng);
+    for (int j = 0; j < w.nb; ++j) w.dwr[w.bidx[j]] += w.bsgn[j] * v.z[w.ng + j];
+    if (k == 0) {
+      // lam_0, the multiplier of x_0 = x0, appears in no other equation: take the value that
+      // makes the x_0-gradient vanish (the primal iterate and the other multipliers are
+      // unchanged; the Newton step's lam_0 is only accurate to first order)
+      cur[0].lam += w.dwr.tail(nx);
+      w.dwr.tail(nx).setZero();
+    }
+    r.dual = w.dwr.lpNorm<Eigen::Infinity>();
+    if (opt.print_level > 1 && r.dual > 0.0) {
+      Eigen::Index im;
+      w.dwr.cwiseAbs().maxCoeff(&im);
+      std::printf("   dual max stage %d comp %d val %.3e\n", k, int(im), w.dwr[im]);
+    }
+    for (int i = 0; i < ni(k); ++i) {
+      const double gi = ineqValue(v, e, k, i);
+      r.primal = std::max(r.primal, std::abs(gi + v.s[i]));
+      r.viol = std::max(r.viol, gi);
+      r.compl0 = std::max(r.compl0, v.s[i] * v.z[i]);
+      r.complmu = std::max(r.complmu, std::abs(v.s[i] * v.z[i] - mu_));
+      r.sum_z += std::abs(v.z[i]);
+      ++r.n_z;
+    }
+    r.sum_mult = v.lam.lpNorm<1>() + v.mu.head(w.nc).lpNorm<1>();
+    r.n_mult = nx + w.nc;
   }
 
   // ---------------------------------------------------------------------------------------
@@ -1222,8 +1265,8 @@ struct RiccatiIpmSolver::Impl {
         w.muN.head(w.nc) = w.eta.head(w.nc);
       }
     }
-    // slack and multiplier steps
-    for (int k = 0; k <= N; ++k) {
+    // slack and multiplier steps (stage-local: on both threads)
+    forEachStage([&](int k) {
       Work& w = wk[k];
       const Vars& v = cur[k];
       const int n = ni(k);
@@ -1245,7 +1288,7 @@ struct RiccatiIpmSolver::Impl {
         w.dz[i] = chord_step ? (mu - v.s[i] * v.z[i]) / w.sfact[i] - w.sig[i] * w.ds[i]
                              : mu / v.s[i] - v.z[i] - w.sig[i] * w.ds[i];
       }
-    }
+    });
   }
 
   // Linear inconsistency of the step (constraint rows the recursion could not satisfy).
