@@ -1664,6 +1664,7 @@ struct RiccatiIpmSolver::Impl {
         adaptive = false;
         mu = std::max(mu, 0.1 * std::max(primal, c0));
         nfilter = 0;
+        factor_fresh = false;  // evt holds line-search trials, not the factorisation's point
         continue;
       }
       if (!accepted) {
