@@ -8,7 +8,9 @@
 
 // Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
 // multiversioning) where the build does not target AVX2 already.
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__)
+// (Not in sanitizer builds: the ifunc resolvers run before the sanitizer's runtime.)
+#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && \
+    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
 #define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
 #else
 #define PEDI_GENERATED_CLONES
