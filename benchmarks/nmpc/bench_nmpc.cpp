@@ -112,6 +112,39 @@ void warmSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be, int N
   }
 }
 
+// Ipopt and the two-thread Riccati IPM interleaved, each on its own copy of the same closed
+// loop: one Ipopt call, then kRiccatiPerIpopt Riccati calls. The ratio of their median calls
+// does not move when the machine's speed drifts between benchmarks (on the development VM by up
+// to 40 % from one run to the next, Ipopt and the Riccati IPM not always alike). The first
+// Riccati call after each Ipopt call finds its data evicted from the caches by Ipopt's; it is
+// reported apart (`riccati_2t_after_ipopt_p50_ms`, `ratio_after_ipopt`) from the others, which
+// see what a controller running alone sees.
+constexpr int kRiccatiPerIpopt = 4;
+void pairedRatio(benchmark::State& st, Instance inst) {
+  Loop fast(inst, ocp::SolverBackend::RiccatiIpm, 25, 2), ref(inst, ocp::SolverBackend::Ipopt, 25);
+  CallTimes after_ipopt, warm, ipopt;
+  int fails = 0;
+  auto timed = [&](Loop& L, CallTimes& t) {
+    st.PauseTiming();
+    L.next();
+    st.ResumeTiming();
+    const auto t0 = std::chrono::steady_clock::now();
+    fails += L.nmpc->solve(L.cur.x0, L.cur.ref, L.cur.schedule).status != NmpcStatus::Solved;
+    t.add(t0, std::chrono::steady_clock::now());
+  };
+  for (auto _ : st) {
+    timed(ref, ipopt);
+    for (int j = 0; j < kRiccatiPerIpopt; ++j) timed(fast, j == 0 ? after_ipopt : warm);
+  }
+  const double w = warm.quantile(0.5), c = after_ipopt.quantile(0.5), r = ipopt.quantile(0.5);
+  st.counters["riccati_2t_p50_ms"] = w;
+  st.counters["riccati_2t_after_ipopt_p50_ms"] = c;
+  st.counters["ipopt_p50_ms"] = r;
+  st.counters["ratio"] = w > 0.0 ? r / w : 0.0;
+  st.counters["ratio_after_ipopt"] = c > 0.0 ? r / c : 0.0;
+  st.counters["not_solved"] = fails;
+}
+
 void coldSolve(benchmark::State& st, Instance inst, ocp::SolverBackend be) {
   Loop L(inst, be, 25);
   int fails = 0;
@@ -187,6 +220,12 @@ void registerAll() {
       warmSolve(s, i, B::Ipopt, 25);
     })->Unit(benchmark::kMillisecond);
   }
+  for (Instance i : kInstances)
+    benchmark::RegisterBenchmark(key("paired", i, "ipopt_vs_riccati_2t").c_str(),
+                                 [i](benchmark::State& s) { pairedRatio(s, i); })
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime()
+        ->MinTime(3.0);
   for (int N : {10, 25, 50, 75, 100})
     benchmark::RegisterBenchmark(
         ("sweep_warm/stance_forward/riccati/N=" + std::to_string(N)).c_str(),
@@ -215,6 +254,11 @@ class SummaryReporter : public benchmark::ConsoleReporter {
       if (p99 != r.counters.end()) p99_[n] = p99->second.value;
       auto p50 = r.counters.find("p50_ms");
       if (p50 != r.counters.end()) p50_[n] = p50->second.value;
+      for (const char* c : {"riccati_2t_p50_ms", "riccati_2t_after_ipopt_p50_ms", "ipopt_p50_ms",
+                            "ratio", "ratio_after_ipopt"}) {
+        auto it_c = r.counters.find(c);
+        if (it_c != r.counters.end()) paired_[n + "#" + c] = it_c->second.value;
+      }
     }
   }
   void Finalize() override {
@@ -227,6 +271,19 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     for (const auto& [k, v] : p50_) p50[k] = v;
     std::printf("Median call (p50 of each call's wall time; cold: mean of the repetition)\n");
     table(p50);
+    std::printf(
+        "\nPaired: Ipopt and the Riccati IPM (2 threads) interleaved, one Ipopt call then %d "
+        "Riccati calls; median calls [ms]\n",
+        kRiccatiPerIpopt);
+    std::printf("%-16s %11s %9s %7s %22s %9s\n", "instance", "riccati_2t", "ipopt", "ratio",
+                "riccati_2t_after_ipopt", "ratio");
+    for (Instance i : kInstances) {
+      const std::string k = key("paired", i, "ipopt_vs_riccati_2t") + "#";
+      std::printf("%-16s %11.3f %9.3f %6.1fx %22.3f %8.1fx\n", name(i),
+                  paired_[k + "riccati_2t_p50_ms"], paired_[k + "ipopt_p50_ms"],
+                  paired_[k + "ratio"], paired_[k + "riccati_2t_after_ipopt_p50_ms"],
+                  paired_[k + "ratio_after_ipopt"]);
+    }
     std::printf("\nMean real time (Google Benchmark's, median over repetitions)\n");
     table(real_);
     std::printf(
@@ -263,7 +320,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                   1e3 * get(k) / N / std::max(1.0, iters_[k]));
     }
   }
-  std::map<std::string, double> real_, cpu_, iters_, p99_, p50_;
+  std::map<std::string, double> real_, cpu_, iters_, p99_, p50_, paired_;
 };
 
 }  // namespace
