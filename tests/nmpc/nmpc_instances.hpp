@@ -111,4 +111,18 @@ inline void advanceShifted(const NmpcSolution& plan, double push, InstanceSetup&
   s.schedule.shift();
 }
 
+/// Two NMPCs on instance `inst` through the same closed loop: `steps` warm solves from the
+/// instance's set-up (left in `s`), each followed by check(solution_a, solution_b, step), the
+/// loop advanced along b's plan (advanceShifted, 0.01 push).
+template <class Check>
+void closedLoopPair(Instance inst, Nmpc& a, Nmpc& b, InstanceSetup& s, int steps, Check check) {
+  fill(inst, a, s);
+  for (int step = 0; step < steps; ++step) {
+    const NmpcSolution& sa = a.solve(s.x0, s.ref, s.schedule);
+    const NmpcSolution& sb = b.solve(s.x0, s.ref, s.schedule);
+    check(sa, sb, step);
+    advanceShifted(sb, 0.01, s);
+  }
+}
+
 }  // namespace pedi::nmpc_test

@@ -25,11 +25,8 @@ int compareChord(Instance inst) {
   without.riccati.chord_tol_factor = 0.0;
   Nmpc a(TrbParams::tron1(), with), b(TrbParams::tron1(), without);
   InstanceSetup s;
-  fill(inst, a, s);
   int chords = 0;
-  for (int step = 0; step < 6; ++step) {
-    const NmpcSolution& sa = a.solve(s.x0, s.ref, s.schedule);
-    const NmpcSolution& sb = b.solve(s.x0, s.ref, s.schedule);
+  closedLoopPair(inst, a, b, s, 6, [&](const NmpcSolution& sa, const NmpcSolution& sb, int step) {
     EXPECT_EQ(sa.status, NmpcStatus::Solved) << name(inst) << " step " << step;
     EXPECT_EQ(sb.status, NmpcStatus::Solved) << name(inst) << " step " << step;
     EXPECT_EQ(sb.stats.chord_steps, 0);
@@ -37,8 +34,7 @@ int compareChord(Instance inst) {
     EXPECT_LE(relDiff(sa.u, sb.u), 1e-5) << name(inst) << " step " << step;
     EXPECT_LE(relDiff(sa.x, sb.x), 1e-5) << name(inst) << " step " << step;
     chords += sa.stats.chord_steps;
-    advanceShifted(sb, 0.01, s);
-  }
+  });
   return chords;
 }
 }  // namespace

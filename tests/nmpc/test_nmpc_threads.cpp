@@ -21,17 +21,13 @@ void compareThreads(Instance inst) {
   c2.riccati.num_threads = 2;
   Nmpc one(TrbParams::tron1(), c1), two(TrbParams::tron1(), c2);
   InstanceSetup s;
-  fill(inst, one, s);
-  for (int step = 0; step < 5; ++step) {
-    const NmpcSolution& a = one.solve(s.x0, s.ref, s.schedule);
-    const NmpcSolution& b = two.solve(s.x0, s.ref, s.schedule);
-    ASSERT_EQ(a.status, NmpcStatus::Solved) << name(inst) << " step " << step;
+  closedLoopPair(inst, one, two, s, 5, [&](const NmpcSolution& a, const NmpcSolution& b, int step) {
+    EXPECT_EQ(a.status, NmpcStatus::Solved) << name(inst) << " step " << step;
     EXPECT_EQ(a.status, b.status) << name(inst) << " step " << step;
     EXPECT_EQ(a.stats.iterations, b.stats.iterations) << name(inst) << " step " << step;
     EXPECT_EQ(maxAbsDiff(a.x, b.x), 0.0) << name(inst) << " step " << step;
     EXPECT_EQ(maxAbsDiff(a.u, b.u), 0.0) << name(inst) << " step " << step;
-    advanceShifted(a, 0.01, s);
-  }
+  });
   // real-time iterations from the same warm start
   for (int step = 0; step < 3; ++step) {
     ASSERT_EQ(one.prepare(s.ref, s.schedule), NmpcStatus::Solved);
