@@ -32,9 +32,6 @@ constexpr bool kCholeskyProduct = false;
 constexpr bool kCholeskyProduct = true;
 #endif
 
-// The recursion's multi-axpy carries x86-64-v3 clones (common/target_clones.hpp): -15 %
-// backward-recursion cycles on the AVX-512 Xeon in a default build.
-
 // y[0, n) += a x[0, n). A raw loop on purpose: at the lengths in this recursion (5-45) the
 // per-expression overhead of an Eigen block operation costs more than the arithmetic (and a
 // packed GEMM with an inner dimension of 6-14 is worse still); the compiler vectorises this.
@@ -44,7 +41,9 @@ inline void axpy(int n, double a, const double* __restrict x, double* __restrict
 
 // y[0, n) += sum_{t < m} a[t] x[t][off, off + n), up to eight terms per pass over y: y is loaded
 // and stored once per pass, which is what makes these short column updates arithmetic-bound.
-// (`off` lets a caller walk down the columns x[t] without rebuilding the pointer list.)
+// (`off` lets a caller walk down the columns x[t] without rebuilding the pointer list.) With its
+// x86-64-v3 clone (common/target_clones.hpp): -15 % backward-recursion cycles on the AVX-512
+// Xeon in a default build.
 PEDI_HOT_CLONES void multiAxpy(int n, int m, const double* a, const double* const* x,
                                double* __restrict y, int off = 0) {
   int t = 0;
@@ -432,21 +431,13 @@ struct RiccatiIpmSolver::Impl {
   // Evaluates all functions at v into e (with Jacobians and cost gradient if jac).
   bool evaluate(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac) {
     const auto t0 = Clock::now();
-    bool ok;
-    if (helper) {
-      std::atomic<bool> failed{false};
-      auto item = [&](int k) {
-        if (!failed.load(std::memory_order_relaxed) && !evaluateStage(vs, es, jac, k))
-          failed.store(true, std::memory_order_relaxed);
-      };
-      helper->forEach(N + 1, item);
-      ok = !failed.load();
-    } else {
-      ok = true;
-      for (int k = 0; k <= N && ok; ++k) ok = evaluateStage(vs, es, jac, k);
-    }
+    std::atomic<bool> failed{false};  // the stages after a failure are skipped
+    forEachStage([&](int k) {
+      if (!failed.load(std::memory_order_relaxed) && !evaluateStage(vs, es, jac, k))
+        failed.store(true, std::memory_order_relaxed);
+    });
     st.model_time_s += seconds(t0, Clock::now());
-    return ok;
+    return !failed.load();
   }
   // Stage k of evaluate() (on the helper thread for the stages it claims).
   bool evaluateStage(const std::vector<Vars>& vs, std::vector<Eval>& es, bool jac, int k) {
@@ -548,7 +539,6 @@ struct RiccatiIpmSolver::Impl {
     phi = cost + mu_ * phi;
   }
 
-  // KKT residuals at the current iterate (needs ev with Jacobians).
   // Stage k's share of residuals() / meritValues(); summed (in stage order) or maximised over
   // the stages afterwards, so that the helper can take half of the stages with the same result.
   struct StageMeasures {
@@ -569,7 +559,8 @@ struct RiccatiIpmSolver::Impl {
     }
   }
 
-  // KKT residuals at the current iterate; leaves each stage's Lagrangian gradient in wk[k].dwr.
+  // KKT residuals at the current iterate (needs ev with Jacobians); leaves each stage's
+  // Lagrangian gradient in wk[k].dwr.
   void residuals(double mu_, double& primal, double& dual, double& compl0, double& complmu,
                  double& sd, double& sc, double& max_viol) {
     forEachStage([&](int k) { stageResiduals(k, mu_, measures[k]); });
@@ -1205,8 +1196,8 @@ struct RiccatiIpmSolver::Impl {
     return false;
   }
 
-  // Forward pass: primal step and new multipliers, given dx0.
-  // Forward pass of the step; the Jacobians are those of `em` (the factorisation's).
+  // Forward pass: primal step and new multipliers, given dx0, with the Jacobians of `em` (the
+  // factorisation's).
   void forward(const Eigen::Ref<const VectorXd>& dx0) { forward(dx0, ev); }
   void forward(const Eigen::Ref<const VectorXd>& dx0, const std::vector<Eval>& em) {
     wk[0].dx = dx0;
@@ -1478,13 +1469,14 @@ struct RiccatiIpmSolver::Impl {
     return s;
   }
 
-  // The Newton system of the last recursion and its step (debug hooks; allocates).
-  void dump(const VectorXd& dx0, NewtonSystemDump& out) const {
+  // The Newton system of the last recursion and its step (debug hooks; allocates): the
+  // Jacobians from `ej` (the factorisation's), the residuals from ev.
+  void dump(const VectorXd& dx0, const std::vector<Eval>& ej, NewtonSystemDump& out) const {
     out = NewtonSystemDump{};
     out.dx0 = dx0;
     for (int k = 0; k <= N; ++k) {
       const auto& w = wk[k];
-      const auto& e = ev[k];
+      const auto& e = ej[k];
       out.H.push_back(Eigen::MatrixXd(w.H.selfadjointView<Eigen::Lower>()));
       out.h.push_back(w.h);
       if (k < N) {
@@ -1494,7 +1486,7 @@ struct RiccatiIpmSolver::Impl {
       }
       out.Cx.push_back(e.C.topRows(w.nc).rightCols(nx));
       out.Cu.push_back(e.C.topRows(w.nc).leftCols(w.nu));
-      out.c.push_back(e.c.head(w.nc));
+      out.c.push_back(ev[k].c.head(w.nc));
       out.dx.push_back(w.dx);
       out.du.push_back(w.du);
       out.lam.push_back(w.lamN);
@@ -1906,7 +1898,7 @@ bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
   if (!I.condense(mu, I.opt.exact_hessian) || !I.backward(0.0)) return false;
   const Eigen::VectorXd dx0 = I.prob.x0 - I.cur[0].x;
   I.forward(dx0);
-  I.dump(dx0, out);
+  I.dump(dx0, I.ev, out);
   return true;
 }
 
@@ -1923,16 +1915,7 @@ bool RiccatiIpmSolver::debugChordStep(double mu, NewtonSystemDump& out) {
   I.chord_step = true;
   I.forward(dx0, I.evt);
   I.chord_step = false;
-  I.dump(dx0, out);
-  for (int k = 0; k < I.N; ++k) {  // the factorisation's Jacobians
-    out.A[k] = I.evt[k].BA.rightCols(I.nx);
-    out.B[k] = I.evt[k].BA.leftCols(I.wk[k].nu);
-  }
-  for (int k = 0; k <= I.N; ++k) {
-    const auto& w = I.wk[k];
-    out.Cx[k] = I.evt[k].C.topRows(w.nc).rightCols(I.nx);
-    out.Cu[k] = I.evt[k].C.topRows(w.nc).leftCols(w.nu);
-  }
+  I.dump(dx0, I.evt, out);
   return true;
 }
 
