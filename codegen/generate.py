@@ -65,20 +65,10 @@ def model_functions(name):
 
 
 # Every model function is also compiled for x86-64-v3 (AVX2, FMA) and picked at load time in
-# builds that do not target AVX2 already: the straight-line scalar code gains from FMA
-# contraction (the Hessians ~30 % on the development Xeon).
-CLONES = [
-    "// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function",
-    "// multiversioning) where the build does not target AVX2 already.",
-    "// (Not in sanitizer builds: the ifunc resolvers run before the sanitizer's runtime.)",
-    "#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && \\",
-    "    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)",
-    '#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))',
-    "#else",
-    "#define PEDI_GENERATED_CLONES",
-    "#endif",
-    "",
-]
+# builds that do not target AVX2 already (PEDI_HOT_CLONES, the library's src/common/
+# target_clones.hpp): the straight-line scalar code gains from FMA contraction (the Hessians
+# ~30 % on the development Xeon).
+CLONES_INCLUDE = '#include "common/target_clones.hpp"'
 
 
 def write(path, lines):
@@ -132,8 +122,8 @@ def main():
                 ""] + decl + [f"}}  // namespace {ns}"]
         write(os.path.join(inc, f"{name}.hpp"), hdr)
         cpp = banner(ns) + ["", f'#include "pedi/generated/{name}.hpp"', "", "#include <cmath>",
-                            "#include <cstring>", ""] + CLONES + [f"namespace {ns} {{", ""] + [
-            ("PEDI_GENERATED_CLONES " + line) if line.startswith("void ") and line.endswith("{")
+                            "#include <cstring>", "", CLONES_INCLUDE, ""] + [f"namespace {ns} {{", ""] + [
+            ("PEDI_HOT_CLONES " + line) if line.startswith("void ") and line.endswith("{")
             else line for line in defs] + [f"}}  // namespace {ns}"]
         ns_dir = ns.replace("::", "_")
         write(os.path.join(src, f"{name}.cpp") if ns == "pedi::generated"

@@ -6,19 +6,11 @@
 #include <cmath>
 #include <cstring>
 
-// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
-// multiversioning) where the build does not target AVX2 already.
-// (Not in sanitizer builds: the ifunc resolvers run before the sanitizer's runtime.)
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && \
-    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
-#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define PEDI_GENERATED_CLONES
-#endif
+#include "common/target_clones.hpp"
 
 namespace pedi::generated {
 
-PEDI_GENERATED_CLONES void frontal_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_HOT_CLONES void frontal_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -63,7 +55,7 @@ PEDI_GENERATED_CLONES void frontal_qdd(const double* x, const double* u, const d
   qdd[7] = t11;
 }
 
-PEDI_GENERATED_CLONES void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_HOT_CLONES void frontal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -158,7 +150,7 @@ PEDI_GENERATED_CLONES void frontal_qdd_jac_nz(const double* x, const double* u, 
   qdd_u_nz[18] = t14;
 }
 
-PEDI_GENERATED_CLONES void frontal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_HOT_CLONES void frontal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[6];
   double nz_u[19];
   frontal_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -170,7 +162,7 @@ PEDI_GENERATED_CLONES void frontal_qdd_jac(const double* x, const double* u, con
     qdd_u[frontal_qdd_u_cols[k] * 8 + frontal_qdd_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void frontal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double p_5 = p[5];
   const double w_2 = w[2];
   (void)x;
@@ -189,7 +181,7 @@ PEDI_GENERATED_CLONES void frontal_qdd_hess_nz(const double* x, const double* u,
   H_nz[7] = h2;
 }
 
-PEDI_GENERATED_CLONES void frontal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void frontal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[8];
   frontal_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 625);
@@ -200,7 +192,7 @@ PEDI_GENERATED_CLONES void frontal_qdd_hess(const double* x, const double* u, co
   }
 }
 
-PEDI_GENERATED_CLONES void frontal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_HOT_CLONES void frontal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[8];
   frontal_qdd(x, u, p, qdd);
   for (int i = 0; i < 8; ++i) {
@@ -210,7 +202,7 @@ PEDI_GENERATED_CLONES void frontal_step(const double* x, const double* u, const 
   }
 }
 
-PEDI_GENERATED_CLONES void frontal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_HOT_CLONES void frontal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[8];
   double fx[6];
   double fu[19];

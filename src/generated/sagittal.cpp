@@ -6,19 +6,11 @@
 #include <cmath>
 #include <cstring>
 
-// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
-// multiversioning) where the build does not target AVX2 already.
-// (Not in sanitizer builds: the ifunc resolvers run before the sanitizer's runtime.)
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && \
-    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
-#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define PEDI_GENERATED_CLONES
-#endif
+#include "common/target_clones.hpp"
 
 namespace pedi::generated {
 
-PEDI_GENERATED_CLONES void sagittal_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_HOT_CLONES void sagittal_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -54,7 +46,7 @@ PEDI_GENERATED_CLONES void sagittal_qdd(const double* x, const double* u, const 
   qdd[6] = t8;
 }
 
-PEDI_GENERATED_CLONES void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_HOT_CLONES void sagittal_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_3 = x[3];
@@ -122,7 +114,7 @@ PEDI_GENERATED_CLONES void sagittal_qdd_jac_nz(const double* x, const double* u,
   qdd_u_nz[12] = t10;
 }
 
-PEDI_GENERATED_CLONES void sagittal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_HOT_CLONES void sagittal_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[4];
   double nz_u[13];
   sagittal_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -134,7 +126,7 @@ PEDI_GENERATED_CLONES void sagittal_qdd_jac(const double* x, const double* u, co
     qdd_u[sagittal_qdd_u_cols[k] * 7 + sagittal_qdd_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void sagittal_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double p_6 = p[6];
   const double w_2 = w[2];
   (void)x;
@@ -149,7 +141,7 @@ PEDI_GENERATED_CLONES void sagittal_qdd_hess_nz(const double* x, const double* u
   H_nz[3] = h1;
 }
 
-PEDI_GENERATED_CLONES void sagittal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void sagittal_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[4];
   sagittal_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 400);
@@ -160,7 +152,7 @@ PEDI_GENERATED_CLONES void sagittal_qdd_hess(const double* x, const double* u, c
   }
 }
 
-PEDI_GENERATED_CLONES void sagittal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_HOT_CLONES void sagittal_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[7];
   sagittal_qdd(x, u, p, qdd);
   for (int i = 0; i < 7; ++i) {
@@ -170,7 +162,7 @@ PEDI_GENERATED_CLONES void sagittal_step(const double* x, const double* u, const
   }
 }
 
-PEDI_GENERATED_CLONES void sagittal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_HOT_CLONES void sagittal_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[7];
   double fx[4];
   double fu[13];

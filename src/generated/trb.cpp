@@ -6,19 +6,11 @@
 #include <cmath>
 #include <cstring>
 
-// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
-// multiversioning) where the build does not target AVX2 already.
-// (Not in sanitizer builds: the ifunc resolvers run before the sanitizer's runtime.)
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && \
-    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
-#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define PEDI_GENERATED_CLONES
-#endif
+#include "common/target_clones.hpp"
 
 namespace pedi::generated {
 
-PEDI_GENERATED_CLONES void trb_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_HOT_CLONES void trb_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -200,7 +192,7 @@ PEDI_GENERATED_CLONES void trb_qdd(const double* x, const double* u, const doubl
   qdd[13] = t119;
 }
 
-PEDI_GENERATED_CLONES void trb_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_HOT_CLONES void trb_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -878,7 +870,7 @@ PEDI_GENERATED_CLONES void trb_qdd_jac_nz(const double* x, const double* u, cons
   qdd_u_nz[49] = t519;
 }
 
-PEDI_GENERATED_CLONES void trb_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_HOT_CLONES void trb_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[63];
   double nz_u[50];
   trb_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -890,7 +882,7 @@ PEDI_GENERATED_CLONES void trb_qdd_jac(const double* x, const double* u, const d
     qdd_u[trb_qdd_u_cols[k] * 14 + trb_qdd_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void trb_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trb_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2488,7 +2480,7 @@ PEDI_GENERATED_CLONES void trb_qdd_hess_nz(const double* x, const double* u, con
   H_nz[194] = h1131;
 }
 
-PEDI_GENERATED_CLONES void trb_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trb_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[195];
   trb_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 1764);
@@ -2499,7 +2491,7 @@ PEDI_GENERATED_CLONES void trb_qdd_hess(const double* x, const double* u, const 
   }
 }
 
-PEDI_GENERATED_CLONES void trb_contact_kinematics(const double* x, const double* p, double* out) {
+PEDI_HOT_CLONES void trb_contact_kinematics(const double* x, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2648,7 +2640,7 @@ PEDI_GENERATED_CLONES void trb_contact_kinematics(const double* x, const double*
   out[37] = t59;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
+PEDI_HOT_CLONES void trb_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -4377,7 +4369,7 @@ PEDI_GENERATED_CLONES void trb_contact_kinematics_jac_nz(const double* x, const 
   out_x_nz[353] = t590;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
+PEDI_HOT_CLONES void trb_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
   double nz_x[354];
   trb_contact_kinematics_jac_nz(x, p, out, nz_x);
   std::memset(out_x, 0, sizeof(double) * 1064);
@@ -4385,7 +4377,7 @@ PEDI_GENERATED_CLONES void trb_contact_kinematics_jac(const double* x, const dou
     out_x[trb_contact_kinematics_x_cols[k] * 38 + trb_contact_kinematics_x_rows[k]] = nz_x[k];
 }
 
-PEDI_GENERATED_CLONES void trb_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trb_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5251,7 +5243,7 @@ PEDI_GENERATED_CLONES void trb_contact_kinematics_hess_nz(const double* x, const
   H_nz[86] = h1363;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trb_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
   double nz[87];
   trb_contact_kinematics_hess_nz(x, p, w, nz);
   std::memset(H, 0, sizeof(double) * 784);
@@ -5262,7 +5254,7 @@ PEDI_GENERATED_CLONES void trb_contact_kinematics_hess(const double* x, const do
   }
 }
 
-PEDI_GENERATED_CLONES void trb_contact_acc(const double* x, const double* u, const double* p, double* acc) {
+PEDI_HOT_CLONES void trb_contact_acc(const double* x, const double* u, const double* p, double* acc) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5468,7 +5460,7 @@ PEDI_GENERATED_CLONES void trb_contact_acc(const double* x, const double* u, con
   acc[5] = t1820;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
+PEDI_HOT_CLONES void trb_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -6422,7 +6414,7 @@ PEDI_GENERATED_CLONES void trb_contact_acc_jac_nz(const double* x, const double*
   acc_u_nz[29] = t2410;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
+PEDI_HOT_CLONES void trb_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
   double nz_x[114];
   double nz_u[30];
   trb_contact_acc_jac_nz(x, u, p, acc, nz_x, nz_u);
@@ -6434,7 +6426,7 @@ PEDI_GENERATED_CLONES void trb_contact_acc_jac(const double* x, const double* u,
     acc_u[trb_contact_acc_u_cols[k] * 6 + trb_contact_acc_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void trb_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trb_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10047,7 +10039,7 @@ PEDI_GENERATED_CLONES void trb_contact_acc_hess_nz(const double* x, const double
   H_nz[302] = h1971;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trb_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[303];
   trb_contact_acc_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 1764);
@@ -10058,7 +10050,7 @@ PEDI_GENERATED_CLONES void trb_contact_acc_hess(const double* x, const double* u
   }
 }
 
-PEDI_GENERATED_CLONES void trb_contact_force_local(const double* x, const double* u, const double* p, double* out) {
+PEDI_HOT_CLONES void trb_contact_force_local(const double* x, const double* u, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10164,7 +10156,7 @@ PEDI_GENERATED_CLONES void trb_contact_force_local(const double* x, const double
   out[5] = t193;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
+PEDI_HOT_CLONES void trb_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10570,7 +10562,7 @@ PEDI_GENERATED_CLONES void trb_contact_force_local_jac_nz(const double* x, const
   out_u_nz[17] = t69;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
+PEDI_HOT_CLONES void trb_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
   double nz_x[54];
   double nz_u[18];
   trb_contact_force_local_jac_nz(x, u, p, out, nz_x, nz_u);
@@ -10582,7 +10574,7 @@ PEDI_GENERATED_CLONES void trb_contact_force_local_jac(const double* x, const do
     out_u[trb_contact_force_local_u_cols[k] * 6 + trb_contact_force_local_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void trb_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trb_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -11585,7 +11577,7 @@ PEDI_GENERATED_CLONES void trb_contact_force_local_hess_nz(const double* x, cons
   H_nz[122] = h5060;
 }
 
-PEDI_GENERATED_CLONES void trb_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trb_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[123];
   trb_contact_force_local_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 1764);
@@ -11596,7 +11588,7 @@ PEDI_GENERATED_CLONES void trb_contact_force_local_hess(const double* x, const d
   }
 }
 
-PEDI_GENERATED_CLONES void trb_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_HOT_CLONES void trb_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[14];
   trb_qdd(x, u, p, qdd);
   for (int i = 0; i < 14; ++i) {
@@ -11606,7 +11598,7 @@ PEDI_GENERATED_CLONES void trb_step(const double* x, const double* u, const doub
   }
 }
 
-PEDI_GENERATED_CLONES void trb_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_HOT_CLONES void trb_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[14];
   double fx[63];
   double fu[50];

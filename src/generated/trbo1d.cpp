@@ -6,19 +6,11 @@
 #include <cmath>
 #include <cstring>
 
-// Also compiled for x86-64-v3 (AVX2, FMA) and chosen at load time (GCC function
-// multiversioning) where the build does not target AVX2 already.
-// (Not in sanitizer builds: the ifunc resolvers run before the sanitizer's runtime.)
-#if defined(__GNUC__) && defined(__x86_64__) && !defined(__AVX2__) && !defined(__clang__) && \
-    !defined(__SANITIZE_THREAD__) && !defined(__SANITIZE_ADDRESS__)
-#define PEDI_GENERATED_CLONES __attribute__((target_clones("arch=x86-64-v3", "default")))
-#else
-#define PEDI_GENERATED_CLONES
-#endif
+#include "common/target_clones.hpp"
 
 namespace pedi::generated {
 
-PEDI_GENERATED_CLONES void trbo1d_qdd(const double* x, const double* u, const double* p, double* qdd) {
+PEDI_HOT_CLONES void trbo1d_qdd(const double* x, const double* u, const double* p, double* qdd) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -210,7 +202,7 @@ PEDI_GENERATED_CLONES void trbo1d_qdd(const double* x, const double* u, const do
   qdd[14] = t121;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
+PEDI_HOT_CLONES void trbo1d_qdd_jac_nz(const double* x, const double* u, const double* p, double* qdd, double* qdd_x_nz, double* qdd_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -919,7 +911,7 @@ PEDI_GENERATED_CLONES void trbo1d_qdd_jac_nz(const double* x, const double* u, c
   qdd_u_nz[56] = t197;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
+PEDI_HOT_CLONES void trbo1d_qdd_jac(const double* x, const double* u, const double* p, double* qdd, double* qdd_x, double* qdd_u) {
   double nz_x[63];
   double nz_u[57];
   trbo1d_qdd_jac_nz(x, u, p, qdd, nz_x, nz_u);
@@ -931,7 +923,7 @@ PEDI_GENERATED_CLONES void trbo1d_qdd_jac(const double* x, const double* u, cons
     qdd_u[trbo1d_qdd_u_cols[k] * 15 + trbo1d_qdd_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void trbo1d_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trbo1d_qdd_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2529,7 +2521,7 @@ PEDI_GENERATED_CLONES void trbo1d_qdd_hess_nz(const double* x, const double* u, 
   H_nz[194] = h1132;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trbo1d_qdd_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[195];
   trbo1d_qdd_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 2025);
@@ -2540,7 +2532,7 @@ PEDI_GENERATED_CLONES void trbo1d_qdd_hess(const double* x, const double* u, con
   }
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_kinematics(const double* x, const double* p, double* out) {
+PEDI_HOT_CLONES void trbo1d_contact_kinematics(const double* x, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -2689,7 +2681,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_kinematics(const double* x, const doub
   out[37] = t59;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
+PEDI_HOT_CLONES void trbo1d_contact_kinematics_jac_nz(const double* x, const double* p, double* out, double* out_x_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -4418,7 +4410,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_jac_nz(const double* x, con
   out_x_nz[353] = t606;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
+PEDI_HOT_CLONES void trbo1d_contact_kinematics_jac(const double* x, const double* p, double* out, double* out_x) {
   double nz_x[354];
   trbo1d_contact_kinematics_jac_nz(x, p, out, nz_x);
   std::memset(out_x, 0, sizeof(double) * 1140);
@@ -4426,7 +4418,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_jac(const double* x, const 
     out_x[trbo1d_contact_kinematics_x_cols[k] * 38 + trbo1d_contact_kinematics_x_rows[k]] = nz_x[k];
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trbo1d_contact_kinematics_hess_nz(const double* x, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5292,7 +5284,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_hess_nz(const double* x, co
   H_nz[86] = h1364;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trbo1d_contact_kinematics_hess(const double* x, const double* p, const double* w, double* H) {
   double nz[87];
   trbo1d_contact_kinematics_hess_nz(x, p, w, nz);
   std::memset(H, 0, sizeof(double) * 900);
@@ -5303,7 +5295,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_kinematics_hess(const double* x, const
   }
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_acc(const double* x, const double* u, const double* p, double* acc) {
+PEDI_HOT_CLONES void trbo1d_contact_acc(const double* x, const double* u, const double* p, double* acc) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -5518,7 +5510,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_acc(const double* x, const double* u, 
   acc[5] = t1836;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
+PEDI_HOT_CLONES void trbo1d_contact_acc_jac_nz(const double* x, const double* u, const double* p, double* acc, double* acc_x_nz, double* acc_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -6549,7 +6541,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_acc_jac_nz(const double* x, const doub
   acc_u_nz[53] = t2437;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
+PEDI_HOT_CLONES void trbo1d_contact_acc_jac(const double* x, const double* u, const double* p, double* acc, double* acc_x, double* acc_u) {
   double nz_x[114];
   double nz_u[54];
   trbo1d_contact_acc_jac_nz(x, u, p, acc, nz_x, nz_u);
@@ -6561,7 +6553,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_acc_jac(const double* x, const double*
     acc_u[trbo1d_contact_acc_u_cols[k] * 6 + trbo1d_contact_acc_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trbo1d_contact_acc_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10174,7 +10166,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_acc_hess_nz(const double* x, const dou
   H_nz[302] = h1972;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trbo1d_contact_acc_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[303];
   trbo1d_contact_acc_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 2025);
@@ -10185,7 +10177,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_acc_hess(const double* x, const double
   }
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_force_local(const double* x, const double* u, const double* p, double* out) {
+PEDI_HOT_CLONES void trbo1d_contact_force_local(const double* x, const double* u, const double* p, double* out) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10291,7 +10283,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_force_local(const double* x, const dou
   out[5] = t195;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
+PEDI_HOT_CLONES void trbo1d_contact_force_local_jac_nz(const double* x, const double* u, const double* p, double* out, double* out_x_nz, double* out_u_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -10697,7 +10689,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_force_local_jac_nz(const double* x, co
   out_u_nz[17] = t69;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
+PEDI_HOT_CLONES void trbo1d_contact_force_local_jac(const double* x, const double* u, const double* p, double* out, double* out_x, double* out_u) {
   double nz_x[54];
   double nz_u[18];
   trbo1d_contact_force_local_jac_nz(x, u, p, out, nz_x, nz_u);
@@ -10709,7 +10701,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_force_local_jac(const double* x, const
     out_u[trbo1d_contact_force_local_u_cols[k] * 6 + trbo1d_contact_force_local_u_rows[k]] = nz_u[k];
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
+PEDI_HOT_CLONES void trbo1d_contact_force_local_hess_nz(const double* x, const double* u, const double* p, const double* w, double* H_nz) {
   const double x_0 = x[0];
   const double x_1 = x[1];
   const double x_2 = x[2];
@@ -11712,7 +11704,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_force_local_hess_nz(const double* x, c
   H_nz[122] = h5063;
 }
 
-PEDI_GENERATED_CLONES void trbo1d_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
+PEDI_HOT_CLONES void trbo1d_contact_force_local_hess(const double* x, const double* u, const double* p, const double* w, double* H) {
   double nz[123];
   trbo1d_contact_force_local_hess_nz(x, u, p, w, nz);
   std::memset(H, 0, sizeof(double) * 2025);
@@ -11723,7 +11715,7 @@ PEDI_GENERATED_CLONES void trbo1d_contact_force_local_hess(const double* x, cons
   }
 }
 
-PEDI_GENERATED_CLONES void trbo1d_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
+PEDI_HOT_CLONES void trbo1d_step(const double* x, const double* u, const double* p, double dt, double* x_next) {
   double qdd[15];
   trbo1d_qdd(x, u, p, qdd);
   for (int i = 0; i < 15; ++i) {
@@ -11733,7 +11725,7 @@ PEDI_GENERATED_CLONES void trbo1d_step(const double* x, const double* u, const d
   }
 }
 
-PEDI_GENERATED_CLONES void trbo1d_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
+PEDI_HOT_CLONES void trbo1d_step_jac(const double* x, const double* u, const double* p, double dt, double* x_next, double* A, double* B) {
   double qdd[15];
   double fx[63];
   double fu[57];

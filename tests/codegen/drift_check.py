@@ -78,7 +78,8 @@ for src, inc in [(os.path.join(here, "drift_numeric_main.cpp"), os.path.join(arg
         (s, os.path.join(fresh_root, "include")) for s in fresh_srcs]:
     obj = os.path.join(args.work, os.path.basename(src) + ".o")
     subprocess.run([args.cxx, "-std=c++17", "-O1", "-c", src, "-o", obj, "-I", inc, "-I", args.eigen,
-                    "-I", os.path.join(args.repo, "tests")], check=True)
+                    "-I", os.path.join(args.repo, "tests"), "-I", os.path.join(args.repo, "src")],
+                   check=True)
     objs.append(obj)
 subprocess.run([args.cxx] + objs + ["-o", exe, args.lib, "-Wl,-rpath," + os.path.dirname(args.lib)],
                check=True)
