@@ -114,17 +114,21 @@ void denseKkt(const NewtonSystemDump& d, int N, int nx, int nu, std::vector<Eige
   // for the dynamics (F - x_{k+1}) and equalities; the initial row -x_0 matches lam0'(x0 - x_0).
 }
 
-template <class Model>
-void checkNewtonStep(OcpProblem& p, bool multipliers) {
-  RiccatiIpmSolver solver(p);
-  // perturb the guess so that the defects and all residuals are non-trivial
+// A guess near x0 / u_ref, perturbed so that the defects and all residuals are non-trivial.
+OcpSolution perturbedGuess(const OcpProblem& p, unsigned seed) {
   OcpSolution guess(p);
-  std::srand(3);
+  std::srand(seed);
   for (int k = 0; k <= p.N(); ++k) {
     guess.x[k] = p.x0 + 0.01 * Eigen::VectorXd::Random(p.nx());
     if (k < p.N()) guess.u[k] = p.cost[k].u_ref + 0.1 * Eigen::VectorXd::Random(p.nu());
   }
-  solver.setInitialGuess(guess);
+  return guess;
+}
+
+template <class Model>
+void checkNewtonStep(OcpProblem& p, bool multipliers) {
+  RiccatiIpmSolver solver(p);
+  solver.setInitialGuess(perturbedGuess(p, 3));
   NewtonSystemDump d;
   ASSERT_TRUE(solver.debugNewtonStep(0.1, d));
   std::vector<Eigen::VectorXd> dx, du, lam, mu;
@@ -171,12 +175,7 @@ double stepDifference(const NewtonSystemDump& a, const NewtonSystemDump& b, int 
 // factorisation's KKT system with that point's residuals (checked against a dense solve).
 void checkChordStep(OcpProblem& p) {
   RiccatiIpmSolver solver(p);
-  OcpSolution guess(p);
-  std::srand(5);
-  for (int k = 0; k <= p.N(); ++k) {
-    guess.x[k] = p.x0 + 0.01 * Eigen::VectorXd::Random(p.nx());
-    if (k < p.N()) guess.u[k] = p.cost[k].u_ref + 0.1 * Eigen::VectorXd::Random(p.nu());
-  }
+  OcpSolution guess = perturbedGuess(p, 5);
   solver.setInitialGuess(guess);
   NewtonSystemDump newton, chord;
   ASSERT_TRUE(solver.debugNewtonStep(0.1, newton));
