@@ -32,22 +32,34 @@ constexpr bool kCholeskyProduct = false;
 constexpr bool kCholeskyProduct = true;
 #endif
 
-// y[0, n) += a x[0, n). A raw loop on purpose: at the lengths in this recursion (5-45) the
-// per-expression overhead of an Eigen block operation costs more than the arithmetic (and a
-// packed GEMM with an inner dimension of 6-14 is worse still); the compiler vectorises this.
-inline void axpy(int n, double a, const double* __restrict x, double* __restrict y) {
-  for (int i = 0; i < n; ++i) y[i] += a * x[i];
-}
-
-// y[0, n) += sum_{t < m} a[t] x[t][off, off + n), up to eight terms per pass over y: y is loaded
-// and stored once per pass, which is what makes these short column updates arithmetic-bound.
-// (`off` lets a caller walk down the columns x[t] without rebuilding the pointer list.) With its
-// x86-64-v3 clone (common/target_clones.hpp): -15 % backward-recursion cycles on the AVX-512
-// Xeon in a default build.
-PEDI_HOT_CLONES void multiAxpy(int n, int m, const double* a, const double* const* x,
-                               double* __restrict y, int off = 0) {
+// y[0, n) = y0[0, n) + sum_{t < m} a[t] x[t][off, off + n). Raw loops on purpose: at the lengths
+// in this recursion (5-45) the per-expression overhead of an Eigen block operation costs more
+// than the arithmetic (and a packed GEMM with an inner dimension of 6-14 is worse still); the
+// compiler vectorises these. Up to eight terms per pass over y: y is loaded and stored once per
+// pass, which is what makes these short column updates arithmetic-bound. y0 may be y itself (an
+// update in place, multiAxpy() below) or nullptr (y = the sum): the first pass reads y0 instead
+// of y, which saves a separate copy or fill of y. (`off` lets a caller walk down the columns x[t]
+// without rebuilding the pointer list.) With its x86-64-v3 clone (common/target_clones.hpp):
+// -15 % backward-recursion cycles on the AVX-512 Xeon in a default build.
+constexpr int kZerosLength = 128;
+alignas(64) constexpr double kZeros[kZerosLength] = {};
+PEDI_HOT_CLONES void multiAxpyFrom(int n, int m, const double* a, const double* const* x,
+                                   const double* y0, double* y, int off = 0) {
+  const double* src = y0;
+  if (src == nullptr) {
+    if (n <= kZerosLength) {
+      src = kZeros;
+    } else {
+      std::fill(y, y + n, 0.0);
+      src = y;
+    }
+  }
+  if (m == 0) {
+    if (src != y) std::copy_n(src, n, y);
+    return;
+  }
   int t = 0;
-  for (; t + 8 <= m; t += 8) {
+  for (; t + 8 <= m; t += 8, src = y) {
     const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
     const double a4 = a[t + 4], a5 = a[t + 5], a6 = a[t + 6], a7 = a[t + 7];
     const double* __restrict x0 = x[t] + off;
@@ -59,25 +71,87 @@ PEDI_HOT_CLONES void multiAxpy(int n, int m, const double* a, const double* cons
     const double* __restrict x6 = x[t + 6] + off;
     const double* __restrict x7 = x[t + 7] + off;
     for (int i = 0; i < n; ++i)
-      y[i] += ((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
-              ((a4 * x4[i] + a5 * x5[i]) + (a6 * x6[i] + a7 * x7[i]));
+      y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
+                       ((a4 * x4[i] + a5 * x5[i]) + (a6 * x6[i] + a7 * x7[i])));
   }
-  for (; t + 4 <= m; t += 4) {
+  for (; t + 4 <= m; t += 4, src = y) {
     const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
     const double* __restrict x0 = x[t] + off;
     const double* __restrict x1 = x[t + 1] + off;
     const double* __restrict x2 = x[t + 2] + off;
     const double* __restrict x3 = x[t + 3] + off;
-    for (int i = 0; i < n; ++i) y[i] += (a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i]);
+    for (int i = 0; i < n; ++i)
+      y[i] = src[i] + ((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i]));
   }
   if (t + 2 <= m) {
     const double a0 = a[t], a1 = a[t + 1];
     const double* __restrict x0 = x[t] + off;
     const double* __restrict x1 = x[t + 1] + off;
-    for (int i = 0; i < n; ++i) y[i] += a0 * x0[i] + a1 * x1[i];
+    for (int i = 0; i < n; ++i) y[i] = src[i] + (a0 * x0[i] + a1 * x1[i]);
     t += 2;
+    src = y;
   }
-  if (t < m) axpy(n, a[t], x[t] + off, y);
+  if (t < m) {
+    const double a0 = a[t];
+    const double* __restrict x0 = x[t] + off;
+    for (int i = 0; i < n; ++i) y[i] = src[i] + a0 * x0[i];
+  }
+}
+// y[0, n) += sum_{t < m} a[t] x[t][off, off + n).
+inline void multiAxpy(int n, int m, const double* a, const double* const* x, double* y,
+                      int off = 0) {
+  multiAxpyFrom(n, m, a, x, y, y, off);
+}
+
+// dst(j, i) = src(i, j) for i < rows, j < cols (both column-major, leading dimensions lds, ldd),
+// in 4 x 4 blocks of register shuffles: a scalar transpose makes one strided access per entry,
+// which cost ~1.5 cycles an entry in the recursion (GCC vector extensions, so the default clone
+// gets SSE2 pairs).
+PEDI_HOT_CLONES void transposeInto(int rows, int cols, const double* src, int lds, double* dst,
+                                   int ldd) {
+  typedef double V4 __attribute__((vector_size(32)));
+  typedef long long M4 __attribute__((vector_size(32)));
+  int j = 0;
+  for (; j + 4 <= cols; j += 4) {
+    const double* c = src + static_cast<std::ptrdiff_t>(j) * lds;
+    int i = 0;
+    for (; i + 4 <= rows; i += 4) {
+      V4 r0, r1, r2, r3;
+      std::memcpy(&r0, c + i, sizeof r0);
+      std::memcpy(&r1, c + lds + i, sizeof r1);
+      std::memcpy(&r2, c + 2 * lds + i, sizeof r2);
+      std::memcpy(&r3, c + 3 * lds + i, sizeof r3);
+      const V4 t0 = __builtin_shuffle(r0, r1, M4{0, 4, 2, 6});
+      const V4 t1 = __builtin_shuffle(r0, r1, M4{1, 5, 3, 7});
+      const V4 t2 = __builtin_shuffle(r2, r3, M4{0, 4, 2, 6});
+      const V4 t3 = __builtin_shuffle(r2, r3, M4{1, 5, 3, 7});
+      const V4 o[4] = {__builtin_shuffle(t0, t2, M4{0, 1, 4, 5}),
+                       __builtin_shuffle(t1, t3, M4{0, 1, 4, 5}),
+                       __builtin_shuffle(t0, t2, M4{2, 3, 6, 7}),
+                       __builtin_shuffle(t1, t3, M4{2, 3, 6, 7})};
+      for (int r = 0; r < 4; ++r)
+        std::memcpy(dst + static_cast<std::ptrdiff_t>(i + r) * ldd + j, &o[r], sizeof o[r]);
+    }
+    for (; i < rows; ++i)
+      for (int q = 0; q < 4; ++q)
+        dst[static_cast<std::ptrdiff_t>(i) * ldd + j + q] = c[q * lds + i];
+  }
+  for (; j < cols; ++j)
+    for (int i = 0; i < rows; ++i)
+      dst[static_cast<std::ptrdiff_t>(i) * ldd + j] = src[static_cast<std::ptrdiff_t>(j) * lds + i];
+}
+
+// The strictly upper triangle of the n x n column-major a from its lower triangle.
+void copyLowerToUpper(int n, double* a, int lda) {
+  for (int jb = 0; jb < n; jb += 4) {
+    const int bw = std::min(4, n - jb);
+    for (int j = jb; j < jb + bw; ++j)  // diagonal block
+      for (int i = j + 1; i < jb + bw; ++i)
+        a[static_cast<std::ptrdiff_t>(i) * lda + j] = a[static_cast<std::ptrdiff_t>(j) * lda + i];
+    if (jb + bw < n)
+      transposeInto(n - jb - bw, bw, a + static_cast<std::ptrdiff_t>(jb) * lda + jb + bw, lda,
+                    a + static_cast<std::ptrdiff_t>(jb + bw) * lda + jb, lda);
+  }
 }
 
 double seconds(Clock::time_point a, Clock::time_point b) {
@@ -154,6 +228,10 @@ struct RiccatiIpmSolver::Impl {
     // pointer lists are built once
     std::vector<int> ba_lin;
     std::vector<const double*> ba_p, ba_pt;
+    // BA's structural non-zeros at the last condensation, gathered there (on the helper thread
+    // in a look-ahead): a contiguous read for the recursion instead of ~150 scattered lines of a
+    // matrix another core has just written
+    std::vector<double> ba_val;
   };
 
   // Matrices the backward recursion needs only while it works on one stage: one set for all
@@ -166,7 +244,6 @@ struct RiccatiIpmSolver::Impl {
     MatrixXd Ha;                 // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
     MatrixXd Hr;                 // reduced (nv+1)^2, lower triangle
     VectorXd hr, v1;             // chord step: the affine row of Hr, L^-1 r_u
-    std::vector<double> ba_val;  // BA's structural non-zeros, gathered (sparse path)
   } rs;
 
   OcpProblem& prob;
@@ -330,7 +407,7 @@ struct RiccatiIpmSolver::Impl {
         w.ba_colptr[j + 1] = static_cast<int>(w.ba_row.size());
       }
       w.ba_lin.resize(nnz);
-      if (static_cast<int>(rs.ba_val.size()) < nnz) rs.ba_val.assign(nnz, 0.0);
+      w.ba_val.assign(nnz, 0.0);
       w.ba_p.resize(nnz);
       w.ba_pt.resize(nnz);
       for (int j = 0; j < w.nv; ++j)
@@ -702,7 +779,16 @@ struct RiccatiIpmSolver::Impl {
       w.H(idx, idx) += w.sig[w.ng + j];
       w.h[idx] += w.bsgn[j] * w.coef[w.ng + j];
     }
-    if (k < N) w.b = e.f - cur[k + 1].x;
+    if (k < N) {
+      w.b = e.f - cur[k + 1].x;
+      if (w.sparse_ba) {
+        const double* ba = e.BA.data();
+        const int* lin = w.ba_lin.data();
+        double* val = w.ba_val.data();
+        const int nnz = static_cast<int>(w.ba_val.size());
+        for (int t = 0; t < nnz; ++t) val[t] = ba[lin[t]];
+      }
+    }
     return true;
   }
 
@@ -778,52 +864,39 @@ struct RiccatiIpmSolver::Impl {
       // Ha = [H + BA' P BA, h + BA'(P b + p); ., 0]
       // (lower triangles only; P = L L' makes BA' P BA a symmetric rank-nx update)
       auto Hbar = rs.Ha.topLeftCorner(nv, nv);
-      // column copies of the lower triangle (Eigen's triangular assignment goes entry by entry)
-      for (int j = 0; j < nv; ++j) {
-        std::copy_n(&w.H(j, j), nv - j, &rs.Ha(j, j));
-        rs.Ha(j, j) += delta;
-      }
-      bool chol = false;
-      if (kCholeskyProduct && !w.sparse_ba) {
-        rs.Lp = wn.P;
-        Eigen::Ref<MatrixXd> Lr(rs.Lp);
-        Eigen::LLT<Eigen::Ref<MatrixXd>> lltp(Lr);
-        chol = lltp.info() == Eigen::Success;
-      }
       w.hg = w.h;
       if (w.sparse_ba) {
-        // BA' P BA and BA'(P b + p) over the structural non-zeros of BA (contiguous axpys)
+        // BA' P BA and BA'(P b + p) over the structural non-zeros of BA (contiguous axpys);
+        // the first pass of each column reads H (P BA: nothing) instead of a separate copy
         const int* cp = w.ba_colptr.data();
-        const int nnz = cp[nv];
-        double* val = rs.ba_val.data();
-        const double* ba = e.BA.data();
-        for (int t = 0; t < nnz; ++t) val[t] = ba[w.ba_lin[t]];
-        for (int j = 0; j < nv; ++j) {
-          double* col = &rs.PBA(0, j);
-          std::fill(col, col + nx, 0.0);
-          multiAxpy(nx, cp[j + 1] - cp[j], val + cp[j], w.ba_p.data() + cp[j], col);
-        }
-        // (P BA)' in blocks of four columns: four strided loads, one contiguous four-entry store
-        // (Eigen's transposed copy of a dynamic block goes entry by entry)
-        {
-          int j = 0;
-          for (; j + 4 <= nv; j += 4) {
-            const double* c0 = &rs.PBA(0, j);
-            for (int i = 0; i < nx; ++i) {
-              double* d = &rs.PBAt(j, i);
-              d[0] = c0[i], d[1] = c0[i + nx], d[2] = c0[i + 2 * nx], d[3] = c0[i + 3 * nx];
-            }
-          }
-          for (; j < nv; ++j)
-            for (int i = 0; i < nx; ++i) rs.PBAt(j, i) = rs.PBA(i, j);
-        }
+        const double* val = w.ba_val.data();
         for (int j = 0; j < nv; ++j)
-          multiAxpy(nv - j, cp[j + 1] - cp[j], val + cp[j], w.ba_pt.data() + cp[j], &rs.Ha(j, j));
+          multiAxpyFrom(nx, cp[j + 1] - cp[j], val + cp[j], w.ba_p.data() + cp[j], nullptr,
+                        &rs.PBA(0, j));
+        transposeInto(nx, nv, rs.PBA.data(), static_cast<int>(rs.PBA.outerStride()),
+                      rs.PBAt.data(), static_cast<int>(rs.PBAt.outerStride()));
+        for (int j = 0; j < nv; ++j) {
+          multiAxpyFrom(nv - j, cp[j + 1] - cp[j], val + cp[j], w.ba_pt.data() + cp[j], &w.H(j, j),
+                        &rs.Ha(j, j));
+          rs.Ha(j, j) += delta;
+        }
         w.tx = wn.p;
         w.tx.noalias() += wn.P * w.b;
         addBAtransposeTimes(w, e, w.tx, w.hg);
       } else {
+        // column copies of the lower triangle (Eigen's triangular assignment goes entry by entry)
+        for (int j = 0; j < nv; ++j) {
+          std::copy_n(&w.H(j, j), nv - j, &rs.Ha(j, j));
+          rs.Ha(j, j) += delta;
+        }
         w.hg.noalias() += e.BA.transpose() * wn.p;
+        bool chol = false;
+        if (kCholeskyProduct) {
+          rs.Lp = wn.P;
+          Eigen::Ref<MatrixXd> Lr(rs.Lp);
+          Eigen::LLT<Eigen::Ref<MatrixXd>> lltp(Lr);
+          chol = lltp.info() == Eigen::Success;
+        }
         if (chol) {
           rs.PBA.noalias() = rs.Lp.triangularView<Eigen::Lower>().transpose() * e.BA;
           Hbar.selfadjointView<Eigen::Lower>().rankUpdate(rs.PBA.transpose());
@@ -969,11 +1042,9 @@ struct RiccatiIpmSolver::Impl {
           for (int t = 0; t < nz; ++t) ca[t] = -Vt(j, t);
           multiAxpy(nx - j, nz, ca, pa, pc, j);
         }
-        for (int i = 0; i < nx; ++i) {
-          double acc = rs.Hr(nz + nx, nz + i);
-          for (int t = 0; t < nz; ++t) acc -= Vt(i, t) * Vt(nx, t);
-          w.p[i] = acc;
-        }
+        for (int i = 0; i < nx; ++i) w.p[i] = rs.Hr(nz + nx, nz + i);
+        for (int t = 0; t < nz; ++t) ca[t] = -Vt(nx, t);
+        multiAxpy(nx, nz, ca, pa, w.p.data());
         // Kt ((nx+1) x nz): u2 = Kt' [x; 1]
         for (int t = nz - 1; t >= 0; --t) {
           double* kt = &w.Kt(0, t);
@@ -987,8 +1058,7 @@ struct RiccatiIpmSolver::Impl {
         for (int j = 0; j < nx; ++j) P.col(j).tail(nx - j) = rs.Hr.col(j).segment(j, nx - j);
         for (int i = 0; i < nx; ++i) w.p[i] = rs.Hr(nx, i);
       }
-      for (int j = 1; j < nx; ++j)
-        for (int i = 0; i < j; ++i) P(i, j) = P(j, i);
+      copyLowerToUpper(nx, P.data(), static_cast<int>(P.outerStride()));
       // a NaN or Inf anywhere makes the sum non-finite (overflow only errs on the safe side)
       if (!std::isfinite(P.sum() + w.p.sum())) return false;
     }
