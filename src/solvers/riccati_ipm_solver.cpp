@@ -74,27 +74,83 @@ PEDI_HOT_CLONES void multiAxpyFrom(int n, int m, const double* a, const double* 
       y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
                        ((a4 * x4[i] + a5 * x5[i]) + (a6 * x6[i] + a7 * x7[i])));
   }
-  for (; t + 4 <= m; t += 4, src = y) {
-    const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
-    const double* __restrict x0 = x[t] + off;
-    const double* __restrict x1 = x[t + 1] + off;
-    const double* __restrict x2 = x[t + 2] + off;
-    const double* __restrict x3 = x[t + 3] + off;
-    for (int i = 0; i < n; ++i)
-      y[i] = src[i] + ((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i]));
-  }
-  if (t + 2 <= m) {
-    const double a0 = a[t], a1 = a[t + 1];
-    const double* __restrict x0 = x[t] + off;
-    const double* __restrict x1 = x[t + 1] + off;
-    for (int i = 0; i < n; ++i) y[i] = src[i] + (a0 * x0[i] + a1 * x1[i]);
-    t += 2;
-    src = y;
-  }
-  if (t < m) {
-    const double a0 = a[t];
-    const double* __restrict x0 = x[t] + off;
-    for (int i = 0; i < n; ++i) y[i] = src[i] + a0 * x0[i];
+  // the remaining 1-7 terms in one pass
+  const int r = m - t;
+  if (r == 0) return;
+  a += t;
+  x += t;
+  switch (r) {
+    case 7: {
+      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4], a5 = a[5], a6 = a[6];
+      const double* __restrict x0 = x[0] + off;
+      const double* __restrict x1 = x[1] + off;
+      const double* __restrict x2 = x[2] + off;
+      const double* __restrict x3 = x[3] + off;
+      const double* __restrict x4 = x[4] + off;
+      const double* __restrict x5 = x[5] + off;
+      const double* __restrict x6 = x[6] + off;
+      for (int i = 0; i < n; ++i)
+        y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
+                         ((a4 * x4[i] + a5 * x5[i]) + a6 * x6[i]));
+      break;
+    }
+    case 6: {
+      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4], a5 = a[5];
+      const double* __restrict x0 = x[0] + off;
+      const double* __restrict x1 = x[1] + off;
+      const double* __restrict x2 = x[2] + off;
+      const double* __restrict x3 = x[3] + off;
+      const double* __restrict x4 = x[4] + off;
+      const double* __restrict x5 = x[5] + off;
+      for (int i = 0; i < n; ++i)
+        y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
+                         (a4 * x4[i] + a5 * x5[i]));
+      break;
+    }
+    case 5: {
+      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4];
+      const double* __restrict x0 = x[0] + off;
+      const double* __restrict x1 = x[1] + off;
+      const double* __restrict x2 = x[2] + off;
+      const double* __restrict x3 = x[3] + off;
+      const double* __restrict x4 = x[4] + off;
+      for (int i = 0; i < n; ++i)
+        y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) + a4 * x4[i]);
+      break;
+    }
+    case 4: {
+      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
+      const double* __restrict x0 = x[0] + off;
+      const double* __restrict x1 = x[1] + off;
+      const double* __restrict x2 = x[2] + off;
+      const double* __restrict x3 = x[3] + off;
+      for (int i = 0; i < n; ++i)
+        y[i] = src[i] + ((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i]));
+      break;
+    }
+    case 3: {
+      const double a0 = a[0], a1 = a[1], a2 = a[2];
+      const double* __restrict x0 = x[0] + off;
+      const double* __restrict x1 = x[1] + off;
+      const double* __restrict x2 = x[2] + off;
+      for (int i = 0; i < n; ++i) y[i] = src[i] + ((a0 * x0[i] + a1 * x1[i]) + a2 * x2[i]);
+      break;
+    }
+    case 2: {
+      const double a0 = a[0], a1 = a[1];
+      const double* __restrict x0 = x[0] + off;
+      const double* __restrict x1 = x[1] + off;
+      for (int i = 0; i < n; ++i) y[i] = src[i] + (a0 * x0[i] + a1 * x1[i]);
+      break;
+    }
+    case 1: {
+      const double a0 = a[0];
+      const double* __restrict x0 = x[0] + off;
+      for (int i = 0; i < n; ++i) y[i] = src[i] + a0 * x0[i];
+      break;
+    }
+    default:
+      break;
   }
 }
 // y[0, n) += sum_{t < m} a[t] x[t][off, off + n).
@@ -125,10 +181,9 @@ PEDI_HOT_CLONES void transposeInto(int rows, int cols, const double* src, int ld
       const V4 t1 = __builtin_shuffle(r0, r1, M4{1, 5, 3, 7});
       const V4 t2 = __builtin_shuffle(r2, r3, M4{0, 4, 2, 6});
       const V4 t3 = __builtin_shuffle(r2, r3, M4{1, 5, 3, 7});
-      const V4 o[4] = {__builtin_shuffle(t0, t2, M4{0, 1, 4, 5}),
-                       __builtin_shuffle(t1, t3, M4{0, 1, 4, 5}),
-                       __builtin_shuffle(t0, t2, M4{2, 3, 6, 7}),
-                       __builtin_shuffle(t1, t3, M4{2, 3, 6, 7})};
+      const V4 o[4] = {
+          __builtin_shuffle(t0, t2, M4{0, 1, 4, 5}), __builtin_shuffle(t1, t3, M4{0, 1, 4, 5}),
+          __builtin_shuffle(t0, t2, M4{2, 3, 6, 7}), __builtin_shuffle(t1, t3, M4{2, 3, 6, 7})};
       for (int r = 0; r < 4; ++r)
         std::memcpy(dst + static_cast<std::ptrdiff_t>(i + r) * ldd + j, &o[r], sizeof o[r]);
     }
@@ -238,12 +293,12 @@ struct RiccatiIpmSolver::Impl {
   // stages, so that they stay in the cache (per-stage copies made the recursion's working set
   // ~2 MB at N = 25).
   struct RecursionScratch {
-    MatrixXd PBA;                // P BA (nx x nv)
-    MatrixXd PBAt;               // (P BA)' (nv x nx), sparse path
-    MatrixXd Lp;                 // Cholesky factor of P_{k+1}
-    MatrixXd Ha;                 // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
-    MatrixXd Hr;                 // reduced (nv+1)^2, lower triangle
-    VectorXd hr, v1;             // chord step: the affine row of Hr, L^-1 r_u
+    MatrixXd PBA;     // P BA (nx x nv)
+    MatrixXd PBAt;    // (P BA)' (nv x nx), sparse path
+    MatrixXd Lp;      // Cholesky factor of P_{k+1}
+    MatrixXd Ha;      // augmented [H h; h' 0] (nv+1)^2 in original order (lower)
+    MatrixXd Hr;      // reduced (nv+1)^2, lower triangle
+    VectorXd hr, v1;  // chord step: the affine row of Hr, L^-1 r_u
   } rs;
 
   OcpProblem& prob;
@@ -873,8 +928,8 @@ struct RiccatiIpmSolver::Impl {
         for (int j = 0; j < nv; ++j)
           multiAxpyFrom(nx, cp[j + 1] - cp[j], val + cp[j], w.ba_p.data() + cp[j], nullptr,
                         &rs.PBA(0, j));
-        transposeInto(nx, nv, rs.PBA.data(), static_cast<int>(rs.PBA.outerStride()),
-                      rs.PBAt.data(), static_cast<int>(rs.PBAt.outerStride()));
+        transposeInto(nx, nv, rs.PBA.data(), static_cast<int>(rs.PBA.outerStride()), rs.PBAt.data(),
+                      static_cast<int>(rs.PBAt.outerStride()));
         for (int j = 0; j < nv; ++j) {
           multiAxpyFrom(nv - j, cp[j + 1] - cp[j], val + cp[j], w.ba_pt.data() + cp[j], &w.H(j, j),
                         &rs.Ha(j, j));
