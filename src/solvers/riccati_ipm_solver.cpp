@@ -287,6 +287,7 @@ struct RiccatiIpmSolver::Impl {
     // in a look-ahead): a contiguous read for the recursion instead of ~150 scattered lines of a
     // matrix another core has just written
     std::vector<double> ba_val;
+    std::vector<const double*> pn_cols;  // the columns of P_{k+1} (P_{k+1} b as a multi-axpy)
   };
 
   // Matrices the backward recursion needs only while it works on one stage: one set for all
@@ -453,6 +454,8 @@ struct RiccatiIpmSolver::Impl {
       const int nnz = static_cast<int>(pa.count() + pb.count());
       w.sparse_ba = nnz < opt.sparse_dynamics_density * nx * w.nv;
       if (!w.sparse_ba) continue;
+      w.pn_cols.resize(nx);
+      for (int j = 0; j < nx; ++j) w.pn_cols[j] = &wk[k + 1].P(0, j);
       w.ba_colptr.assign(w.nv + 1, 0);
       w.ba_row.clear();
       w.ba_row.reserve(nnz);
@@ -531,18 +534,32 @@ struct RiccatiIpmSolver::Impl {
     return idx < wk[k].nu ? v.u[idx] : v.x[idx - wk[k].nu];
   }
 
-  // y += [B A]' v (nv) and y += B du + A dx (nx), over BA's structural non-zeros when sparse.
-  void addBAtransposeTimes(const Work& w, const Eval& e, const VectorXd& v, VectorXd& y) const {
+  // y += [B A]' v (nv) and y += B du + A dx (nx), over BA's structural non-zeros when sparse
+  // (`val`: e's non-zeros already gathered, as condenseStage() leaves them in w.ba_val).
+  void addBAtransposeTimes(const Work& w, const Eval& e, const VectorXd& v, VectorXd& y,
+                           const double* val = nullptr) const {
     if (!w.sparse_ba) {
       y.noalias() += e.BA.transpose() * v;
       return;
     }
     const int* cp = w.ba_colptr.data();
     const int* ri = w.ba_row.data();
+    const int* lin = w.ba_lin.data();
+    const double* ba = e.BA.data();
     for (int j = 0; j < w.nv; ++j) {
-      double acc = 0.0;
-      for (int t = cp[j]; t < cp[j + 1]; ++t) acc += e.BA(ri[t], j) * v[ri[t]];
-      y[j] += acc;
+      // two partial sums: the columns hold ~6 non-zeros, a single chain would be latency-bound
+      double acc0 = 0.0, acc1 = 0.0;
+      int t = cp[j];
+      if (val) {
+        for (; t + 1 < cp[j + 1]; t += 2)
+          acc0 += val[t] * v[ri[t]], acc1 += val[t + 1] * v[ri[t + 1]];
+        if (t < cp[j + 1]) acc0 += val[t] * v[ri[t]];
+      } else {
+        for (; t + 1 < cp[j + 1]; t += 2)
+          acc0 += ba[lin[t]] * v[ri[t]], acc1 += ba[lin[t + 1]] * v[ri[t + 1]];
+        if (t < cp[j + 1]) acc0 += ba[lin[t]] * v[ri[t]];
+      }
+      y[j] += acc0 + acc1;
     }
   }
   void addBATimes(const Work& w, const Eval& e, const VectorXd& du, const VectorXd& dx,
@@ -935,9 +952,8 @@ struct RiccatiIpmSolver::Impl {
                         &rs.Ha(j, j));
           rs.Ha(j, j) += delta;
         }
-        w.tx = wn.p;
-        w.tx.noalias() += wn.P * w.b;
-        addBAtransposeTimes(w, e, w.tx, w.hg);
+        multiAxpyFrom(nx, nx, w.b.data(), w.pn_cols.data(), wn.p.data(), w.tx.data());
+        addBAtransposeTimes(w, e, w.tx, w.hg, val);
       } else {
         // column copies of the lower triangle (Eigen's triangular assignment goes entry by entry)
         for (int j = 0; j < nv; ++j) {
@@ -1031,11 +1047,12 @@ struct RiccatiIpmSolver::Impl {
       for (int i = 0; i < na; ++i) pidx[i] = i < nu ? w.perm[i] : i;
       auto ha = [&](int i, int j) { return i >= j ? rs.Ha(i, j) : rs.Ha(j, i); };
       auto Hr = rs.Hr.topLeftCorner(n2, n2);
-      // gather the lower triangle of Hp22; the x and 1 rows/columns are not permuted
+      // gather the lower triangle of Hp22; the x and 1 rows/columns are not permuted (with
+      // rho > 0 the update Z'W + W'Z below reads those columns from Ha itself)
       for (int j = 0; j < n2; ++j) {
         const int pj = pidx[rho + j];
         if (rho + j >= nu) {
-          Hr.col(j).tail(n2 - j) = rs.Ha.col(pj).tail(n2 - j);
+          if (rho == 0) Hr.col(j).tail(n2 - j) = rs.Ha.col(pj).tail(n2 - j);
         } else {
           // u2 rows permuted, the x and 1 rows (below the diagonal of column pj) are not
           for (int i = j; i < nz; ++i) Hr(i, j) = ha(pidx[rho + i], pj);
@@ -1067,7 +1084,8 @@ struct RiccatiIpmSolver::Impl {
         for (int t = 0; t < rho; ++t) pa[2 * t] = &w.Zt(0, t), pa[2 * t + 1] = &w.Wt(0, t);
         for (int j = 0; j < n2; ++j) {
           for (int t = 0; t < rho; ++t) ca[2 * t] = w.Wt(j, t), ca[2 * t + 1] = w.Zt(j, t);
-          multiAxpy(n2 - j, 2 * rho, ca, pa, &rs.Hr(j, j), j);
+          const double* src = j < nz ? &rs.Hr(j, j) : &rs.Ha(rho + j, rho + j);
+          multiAxpyFrom(n2 - j, 2 * rho, ca, pa, src, &rs.Hr(j, j), j);
         }
       }
       // Riccati step on the free inputs u2: Ruu = L L', V' = Hr[u2 rows..]' L^-T,
@@ -1092,10 +1110,8 @@ struct RiccatiIpmSolver::Impl {
         }
         for (int t = 0; t < nz; ++t) pa[t] = &Vt(0, t);
         for (int j = 0; j < nx; ++j) {
-          double* pc = &P(j, j);
-          std::copy_n(&rs.Hr(nz + j, nz + j), nx - j, pc);
           for (int t = 0; t < nz; ++t) ca[t] = -Vt(j, t);
-          multiAxpy(nx - j, nz, ca, pa, pc, j);
+          multiAxpyFrom(nx - j, nz, ca, pa, &rs.Hr(nz + j, nz + j), &P(j, j), j);
         }
         for (int i = 0; i < nx; ++i) w.p[i] = rs.Hr(nz + nx, nz + i);
         for (int t = 0; t < nz; ++t) ca[t] = -Vt(nx, t);
