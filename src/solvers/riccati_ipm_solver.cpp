@@ -287,7 +287,7 @@ struct RiccatiIpmSolver::Impl {
     // in a look-ahead): a contiguous read for the recursion instead of ~150 scattered lines of a
     // matrix another core has just written
     std::vector<double> ba_val;
-    std::vector<const double*> pn_cols;  // the columns of P_{k+1} (P_{k+1} b as a multi-axpy)
+    std::vector<const double*> pn_cols;  // the columns of P_{k+1} (P_{k+1} v as a multi-axpy)
   };
 
   // Matrices the backward recursion needs only while it works on one stage: one set for all
@@ -452,10 +452,10 @@ struct RiccatiIpmSolver::Impl {
       pb.setConstant(true);
       prob.model().dynamicsSparsity(k, pa, pb);
       const int nnz = static_cast<int>(pa.count() + pb.count());
-      w.sparse_ba = nnz < opt.sparse_dynamics_density * nx * w.nv;
-      if (!w.sparse_ba) continue;
       w.pn_cols.resize(nx);
       for (int j = 0; j < nx; ++j) w.pn_cols[j] = &wk[k + 1].P(0, j);
+      w.sparse_ba = nnz < opt.sparse_dynamics_density * nx * w.nv;
+      if (!w.sparse_ba) continue;
       w.ba_colptr.assign(w.nv + 1, 0);
       w.ba_row.clear();
       w.ba_row.reserve(nnz);
@@ -1379,8 +1379,7 @@ struct RiccatiIpmSolver::Impl {
       // state propagation and dynamics multiplier
       wn.dx = w.b;
       addBATimes(w, em[k], w.du, w.dx, wn.dx);
-      wn.lamN = wn.p;
-      wn.lamN.noalias() += wn.P * wn.dx;
+      multiAxpyFrom(nx, nx, wn.dx.data(), w.pn_cols.data(), wn.p.data(), wn.lamN.data());
       if (wn.mk > 0) wn.lamN.noalias() += wn.Gp.topRows(wn.mk).transpose() * wn.nuv.head(wn.mk);
     }
     {
