@@ -119,6 +119,17 @@ void OcpProblem::setInputBounds(const Eigen::VectorXd& lb, const Eigen::VectorXd
 }
 
 ProblemCheck OcpProblem::check(std::vector<char>* diagonal_cost) const {
+  const ProblemCheck sizes = checkSizes();
+  if (sizes != ProblemCheck::Ok) return sizes;
+  const bool diag = diagonal_cost && static_cast<int>(diagonal_cost->size()) == N_ + 1;
+  for (int k = 0; k <= N_; ++k) {
+    const ProblemCheck r = checkStage(k, diag ? &(*diagonal_cost)[k] : nullptr);
+    if (r != ProblemCheck::Ok) return r;
+  }
+  return ProblemCheck::Ok;
+}
+
+ProblemCheck OcpProblem::checkSizes() const {
   if (static_cast<int>(cost.size()) != N_ + 1 || static_cast<int>(u_lb.size()) != N_ ||
       static_cast<int>(u_ub.size()) != N_ || static_cast<int>(x_lb.size()) != N_ + 1 ||
       static_cast<int>(x_ub.size()) != N_ + 1 || x0.size() != nx_)
@@ -135,22 +146,22 @@ ProblemCheck OcpProblem::check(std::vector<char>* diagonal_cost) const {
     if (nc < 0 || nc > nc_max_[k] || ng < 0 || ng > ng_max_[k]) return ProblemCheck::WrongSize;
   }
   if (!finite(x0)) return ProblemCheck::NonFinite;
-  for (int k = 0; k <= N_; ++k) {
-    const StageCost& c = cost[k];
-    if (!finite(c.Q) || !finite(c.R) || !finite(c.M) || !finite(c.x_ref) || !finite(c.u_ref) ||
-        !finite(c.q) || !finite(c.r))
-      return ProblemCheck::NonFinite;
-    if (diagonal_cost && static_cast<int>(diagonal_cost->size()) == N_ + 1)
-      (*diagonal_cost)[k] =
-          zeroOffDiagonal(c.R) && zeroOffDiagonal(c.Q) && zeroOffDiagonal(c.M, false);
-    const ProblemCheck bx = checkBounds(x_lb[k], x_ub[k]);
-    const ProblemCheck bu = k < N_ ? checkBounds(u_lb[k], u_ub[k]) : ProblemCheck::Ok;
-    if (bx == ProblemCheck::NonFinite || bu == ProblemCheck::NonFinite)
-      return ProblemCheck::NonFinite;
-    if (bx != ProblemCheck::Ok) return bx;
-    if (bu != ProblemCheck::Ok) return bu;
-  }
   return ProblemCheck::Ok;
+}
+
+ProblemCheck OcpProblem::checkStage(int k, char* diagonal_cost) const {
+  const StageCost& c = cost[k];
+  if (!finite(c.Q) || !finite(c.R) || !finite(c.M) || !finite(c.x_ref) || !finite(c.u_ref) ||
+      !finite(c.q) || !finite(c.r))
+    return ProblemCheck::NonFinite;
+  if (diagonal_cost)
+    *diagonal_cost = zeroOffDiagonal(c.R) && zeroOffDiagonal(c.Q) && zeroOffDiagonal(c.M, false);
+  const ProblemCheck bx = checkBounds(x_lb[k], x_ub[k]);
+  const ProblemCheck bu = k < N_ ? checkBounds(u_lb[k], u_ub[k]) : ProblemCheck::Ok;
+  if (bx == ProblemCheck::NonFinite || bu == ProblemCheck::NonFinite)
+    return ProblemCheck::NonFinite;
+  if (bx != ProblemCheck::Ok) return bx;
+  return bu;
 }
 
 double OcpProblem::objective(const std::vector<Eigen::VectorXd>& x,

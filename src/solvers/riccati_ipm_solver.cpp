@@ -313,8 +313,9 @@ struct RiccatiIpmSolver::Impl {
   SolverStats st;
   SolverStatus status = SolverStatus::InvalidInput;
   bool have_guess = false;
-  std::vector<char> cost_diagonal;  // per stage, from checkProblem()
-  bool rti_cold = false;            // prepare(): no guess before this call, slacks initialised cold
+  std::vector<char> cost_diagonal;        // per stage, from checkProblem()
+  std::vector<ProblemCheck> stage_check;  // per stage, checkProblem() with a helper
+  bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
   bool have_duals = false;
   bool prepared = false;
   bool chord_step = false;  // the step in wk is a chord step (forward's dz)
@@ -349,6 +350,7 @@ struct RiccatiIpmSolver::Impl {
     evt.resize(N + 1);
     wk.resize(N + 1);
     cost_diagonal.assign(N + 1, 0);
+    stage_check.assign(N + 1, ProblemCheck::Ok);
     measures.resize(N + 1);
     empty_u.resize(0);
     for (int k = 0; k <= N; ++k) {
@@ -479,8 +481,17 @@ struct RiccatiIpmSolver::Impl {
   }
 
   // The problem's data check, which also finds the stages whose cost Hessian is diagonal (in
-  // the same pass over the weights: the solver's working set evicts them between calls).
-  bool checkProblem() { return prob.check(&cost_diagonal) == ProblemCheck::Ok; }
+  // the same pass over the weights: the solver's working set evicts them between calls). The
+  // stages are checked on both threads when there is a helper: streaming the weights (~300 KB
+  // at N = 25) back into the caches is most of the check's time.
+  bool checkProblem() {
+    if (!helper) return prob.check(&cost_diagonal) == ProblemCheck::Ok;
+    if (prob.checkSizes() != ProblemCheck::Ok) return false;
+    forEachStage([&](int k) { stage_check[k] = prob.checkStage(k, &cost_diagonal[k]); });
+    for (int k = 0; k <= N; ++k)
+      if (stage_check[k] != ProblemCheck::Ok) return false;
+    return true;
+  }
 
   // ---------------------------------------------------------------------------------------
   // Per-solve setup: active sizes, bound rows, cost Hessian. Returns false on a size problem.

@@ -74,6 +74,13 @@ class OcpProblem {
   /// [R M'; M Q] is diagonal (exact zeros off the diagonal, M = 0), in the same pass over the
   /// weights (a solver needs both per call).
   ProblemCheck check(std::vector<char>* diagonal_cost = nullptr) const;
+  /// check() in parts, for a solver that checks the stages on several threads: checkSizes()
+  /// (all sizes and constraint counts, and that x0 is finite), then checkStage(k) for each
+  /// stage (finiteness of its cost data, its bounds; `diagonal_cost` as above, one entry). check()
+  /// is checkSizes() followed by checkStage(0..N), returning the first failure. checkStage()
+  /// assumes checkSizes() passed.
+  ProblemCheck checkSizes() const;
+  ProblemCheck checkStage(int k, char* diagonal_cost = nullptr) const;
 
   /// Objective value at a trajectory (x: N+1 states, u: N inputs).
   double objective(const std::vector<Eigen::VectorXd>& x,
