@@ -272,6 +272,7 @@ struct RiccatiIpmSolver::Impl {
     // next initialisation (set by shift() where the row has no counterpart in stage k+1)
     std::vector<char> cold;
     std::vector<int> gnz;             // non-zero columns of one inequality row (condense)
+    std::vector<double> gnzval;       // and their values
     std::vector<double> mcoef;        // multiAxpy coefficients (scratch)
     std::vector<const double*> mptr;  // multiAxpy sources (scratch)
     bool hcost_diagonal = false;
@@ -386,6 +387,7 @@ struct RiccatiIpmSolver::Impl {
       w.bval.assign(2 * w.nv, 0.0);
       w.cold.assign(w.ni_max, 0);
       w.gnz.assign(w.nv, 0);
+      w.gnzval.assign(w.nv, 0.0);
       w.mcoef.assign(std::max(w.nv, 2 * w.nu) + 1, 0.0);
       w.mptr.assign(std::max(w.nv, 2 * w.nu) + 1, nullptr);
       w.hdiag = VectorXd::Zero(w.nv);
@@ -845,15 +847,18 @@ struct RiccatiIpmSolver::Impl {
     // each row: constraint rows touch a few variables (friction faces ~12 of 42), so this is
     // ~10x fewer multiply-adds than the dense rank update.
     int* nzi = w.gnz.data();
+    double* gv = w.gnzval.data();
     for (int i = 0; i < w.ng; ++i) {
       int n = 0;
-      for (int j = 0; j < w.nv; ++j)
-        if (e.G(i, j) != 0.0) nzi[n++] = j;
+      for (int j = 0; j < w.nv; ++j) {
+        const double g = e.G(i, j);
+        if (g != 0.0) nzi[n] = j, gv[n++] = g;
+      }
       const double sg = w.sig[i];
       for (int a = 0; a < n; ++a) {
-        const int ja = nzi[a];
-        const double ga = sg * e.G(i, ja);
-        for (int b = a; b < n; ++b) w.H(nzi[b], ja) += ga * e.G(i, nzi[b]);
+        const double ga = sg * gv[a];
+        double* hcol = &w.H(0, nzi[a]);
+        for (int b = a; b < n; ++b) hcol[nzi[b]] += ga * gv[b];
       }
     }
     if (w.ng > 0) w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
