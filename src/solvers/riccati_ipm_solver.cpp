@@ -315,7 +315,7 @@ struct RiccatiIpmSolver::Impl {
   SolverStatus status = SolverStatus::InvalidInput;
   bool have_guess = false;
   std::vector<char> cost_diagonal;        // per stage, from checkProblem()
-  std::vector<ProblemCheck> stage_check;  // per stage, checkProblem() with a helper
+  std::vector<ProblemCheck> stage_check;  // per stage, checkAndSetup() with a helper
   bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
   bool have_duals = false;
   bool prepared = false;
@@ -486,10 +486,16 @@ struct RiccatiIpmSolver::Impl {
   // the same pass over the weights: the solver's working set evicts them between calls). The
   // stages are checked on both threads when there is a helper: streaming the weights (~300 KB
   // at N = 25) back into the caches is most of the check's time.
-  bool checkProblem() {
-    if (!helper) return prob.check(&cost_diagonal) == ProblemCheck::Ok;
+  bool checkProblem() { return prob.check(&cost_diagonal) == ProblemCheck::Ok; }
+  // checkProblem() then setup(), per stage on both threads when there is a helper.
+  bool checkAndSetup() {
+    if (!helper) return checkProblem() && setup();
     if (prob.checkSizes() != ProblemCheck::Ok) return false;
-    forEachStage([&](int k) { stage_check[k] = prob.checkStage(k, &cost_diagonal[k]); });
+    forEachStage([&](int k) {
+      stage_check[k] = prob.checkStage(k, &cost_diagonal[k]);
+      if (stage_check[k] == ProblemCheck::Ok && !setupStage(k, true))
+        stage_check[k] = ProblemCheck::WrongSize;
+    });
     for (int k = 0; k <= N; ++k)
       if (stage_check[k] != ProblemCheck::Ok) return false;
     return true;
@@ -500,8 +506,13 @@ struct RiccatiIpmSolver::Impl {
   // with_cost = false: only the sizes and bound rows (what setInitialGuess() needs to place the
   // bound multipliers); solve() / prepare() run the whole setup anyway.
   bool setup(bool with_cost = true) {
+    for (int k = 0; k <= N; ++k)
+      if (!setupStage(k, with_cost)) return false;
+    return true;
+  }
+  bool setupStage(int k, bool with_cost) {
     StageModel& model = prob.model();
-    for (int k = 0; k <= N; ++k) {
+    {
       Work& w = wk[k];
       w.nc = model.numEqualities(k);
       w.ng = model.numInequalities(k);
@@ -525,7 +536,7 @@ struct RiccatiIpmSolver::Impl {
           if (prob.x_ub[k][i] < kInf) addBound(w.nu + i, 1.0, prob.x_ub[k][i]);
         }
       }
-      if (!with_cost) continue;
+      if (!with_cost) return true;
       const StageCost& c = prob.cost[k];
       // The cost Hessian [R M'; M Q] is read from prob.cost where needed (not copied here);
       // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
@@ -1657,8 +1668,7 @@ struct RiccatiIpmSolver::Impl {
     st = SolverStats{};
     nreg = 0;
     prepared = false;
-    if (!checkProblem()) return invalid();
-    if (!setup()) return invalid();
+    if (!checkAndSetup()) return invalid();
     const bool warm = have_guess;
     for (int k = 0; k <= N; ++k)
       if (!cur[k].x.allFinite() || !cur[k].u.allFinite()) {
@@ -1856,8 +1866,7 @@ struct RiccatiIpmSolver::Impl {
     if (helper) helper->wake();
     prepared = false;
     st = SolverStats{};
-    if (!checkProblem()) return invalid();
-    if (!setup()) return invalid();
+    if (!checkAndSetup()) return invalid();
     if (!have_guess) {
       coldStart();
     }

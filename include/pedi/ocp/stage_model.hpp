@@ -30,8 +30,9 @@ class StageModel {
   virtual ~StageModel() = default;
 
   /// How many threads may call this model at the same time, each for a different stage k
-  /// (dynamics, equalities, inequalities, constraintHessian; never two calls for one k at once).
-  /// 1 (the default): calls are never concurrent. A solver with more threads
+  /// (dynamics, equalities, inequalities, constraintHessian; never two calls for one k at once;
+  /// the const size queries numEqualities / numInequalities too). 1 (the default): calls are
+  /// never concurrent. A solver with more threads
   /// (RiccatiIpmOptions::num_threads) uses at most this many.
   virtual int maxConcurrentStages() const { return 1; }
 
