@@ -32,15 +32,40 @@ constexpr bool kCholeskyProduct = false;
 constexpr bool kCholeskyProduct = true;
 #endif
 
+// One pass of multiAxpyFrom(): y[0, n) = src[0, n) + sum_{t < M} a[t] x[t][off, off + n), the
+// terms summed pairwise. Always inlined, so it is vectorised for the caller's clone; `ivdep`
+// because the x[t] never overlap y (y == src is the in-place case, same index).
+template <int M>
+__attribute__((always_inline)) inline double pairwiseSum(const double* c, const double* const* p,
+                                                         int i) {
+  if constexpr (M == 1) {
+    return c[0] * p[0][i];
+  } else {
+    constexpr int H = M > 4 ? 4 : (M > 2 ? 2 : 1);
+    return pairwiseSum<H>(c, p, i) + pairwiseSum<M - H>(c + H, p + H, i);
+  }
+}
+template <int M>
+__attribute__((always_inline)) inline void multiAxpyPass(int n, const double* a,
+                                                         const double* const* x, const double* src,
+                                                         double* y, int off) {
+  double c[M];
+  const double* p[M];
+  for (int t = 0; t < M; ++t) c[t] = a[t], p[t] = x[t] + off;
+#pragma GCC ivdep
+  for (int i = 0; i < n; ++i) y[i] = src[i] + pairwiseSum<M>(c, p, i);
+}
+
 // y[0, n) = y0[0, n) + sum_{t < m} a[t] x[t][off, off + n). Raw loops on purpose: at the lengths
 // in this recursion (5-45) the per-expression overhead of an Eigen block operation costs more
 // than the arithmetic (and a packed GEMM with an inner dimension of 6-14 is worse still); the
-// compiler vectorises these. Up to eight terms per pass over y: y is loaded and stored once per
-// pass, which is what makes these short column updates arithmetic-bound. y0 may be y itself (an
-// update in place, multiAxpy() below) or nullptr (y = the sum): the first pass reads y0 instead
-// of y, which saves a separate copy or fill of y. (`off` lets a caller walk down the columns x[t]
-// without rebuilding the pointer list.) With its x86-64-v3 clone (common/target_clones.hpp):
-// -15 % backward-recursion cycles on the AVX-512 Xeon in a default build.
+// compiler vectorises these. Up to eight terms per pass over y and the last 1-7 in one more:
+// y is loaded and stored once per pass, which is what makes these short column updates
+// arithmetic-bound. y0 may be y itself (an update in place, multiAxpy() below) or nullptr (y =
+// the sum): the first pass reads y0 instead of y, which saves a separate copy or fill of y.
+// (`off` lets a caller walk down the columns x[t] without rebuilding the pointer list.) With
+// its x86-64-v3 clone (common/target_clones.hpp): -15 % backward-recursion cycles on the
+// AVX-512 Xeon in a default build.
 constexpr int kZerosLength = 128;
 alignas(64) constexpr double kZeros[kZerosLength] = {};
 PEDI_HOT_CLONES void multiAxpyFrom(int n, int m, const double* a, const double* const* x,
@@ -58,97 +83,29 @@ PEDI_HOT_CLONES void multiAxpyFrom(int n, int m, const double* a, const double* 
     if (src != y) std::copy_n(src, n, y);
     return;
   }
-  int t = 0;
-  for (; t + 8 <= m; t += 8, src = y) {
-    const double a0 = a[t], a1 = a[t + 1], a2 = a[t + 2], a3 = a[t + 3];
-    const double a4 = a[t + 4], a5 = a[t + 5], a6 = a[t + 6], a7 = a[t + 7];
-    const double* __restrict x0 = x[t] + off;
-    const double* __restrict x1 = x[t + 1] + off;
-    const double* __restrict x2 = x[t + 2] + off;
-    const double* __restrict x3 = x[t + 3] + off;
-    const double* __restrict x4 = x[t + 4] + off;
-    const double* __restrict x5 = x[t + 5] + off;
-    const double* __restrict x6 = x[t + 6] + off;
-    const double* __restrict x7 = x[t + 7] + off;
-    for (int i = 0; i < n; ++i)
-      y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
-                       ((a4 * x4[i] + a5 * x5[i]) + (a6 * x6[i] + a7 * x7[i])));
-  }
-  // the remaining 1-7 terms in one pass
-  const int r = m - t;
-  if (r == 0) return;
-  a += t;
-  x += t;
-  switch (r) {
-    case 7: {
-      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4], a5 = a[5], a6 = a[6];
-      const double* __restrict x0 = x[0] + off;
-      const double* __restrict x1 = x[1] + off;
-      const double* __restrict x2 = x[2] + off;
-      const double* __restrict x3 = x[3] + off;
-      const double* __restrict x4 = x[4] + off;
-      const double* __restrict x5 = x[5] + off;
-      const double* __restrict x6 = x[6] + off;
-      for (int i = 0; i < n; ++i)
-        y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
-                         ((a4 * x4[i] + a5 * x5[i]) + a6 * x6[i]));
+  for (; m >= 8; m -= 8, a += 8, x += 8, src = y) multiAxpyPass<8>(n, a, x, src, y, off);
+  switch (m) {
+    case 7:
+      multiAxpyPass<7>(n, a, x, src, y, off);
       break;
-    }
-    case 6: {
-      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4], a5 = a[5];
-      const double* __restrict x0 = x[0] + off;
-      const double* __restrict x1 = x[1] + off;
-      const double* __restrict x2 = x[2] + off;
-      const double* __restrict x3 = x[3] + off;
-      const double* __restrict x4 = x[4] + off;
-      const double* __restrict x5 = x[5] + off;
-      for (int i = 0; i < n; ++i)
-        y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) +
-                         (a4 * x4[i] + a5 * x5[i]));
+    case 6:
+      multiAxpyPass<6>(n, a, x, src, y, off);
       break;
-    }
-    case 5: {
-      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3], a4 = a[4];
-      const double* __restrict x0 = x[0] + off;
-      const double* __restrict x1 = x[1] + off;
-      const double* __restrict x2 = x[2] + off;
-      const double* __restrict x3 = x[3] + off;
-      const double* __restrict x4 = x[4] + off;
-      for (int i = 0; i < n; ++i)
-        y[i] = src[i] + (((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i])) + a4 * x4[i]);
+    case 5:
+      multiAxpyPass<5>(n, a, x, src, y, off);
       break;
-    }
-    case 4: {
-      const double a0 = a[0], a1 = a[1], a2 = a[2], a3 = a[3];
-      const double* __restrict x0 = x[0] + off;
-      const double* __restrict x1 = x[1] + off;
-      const double* __restrict x2 = x[2] + off;
-      const double* __restrict x3 = x[3] + off;
-      for (int i = 0; i < n; ++i)
-        y[i] = src[i] + ((a0 * x0[i] + a1 * x1[i]) + (a2 * x2[i] + a3 * x3[i]));
+    case 4:
+      multiAxpyPass<4>(n, a, x, src, y, off);
       break;
-    }
-    case 3: {
-      const double a0 = a[0], a1 = a[1], a2 = a[2];
-      const double* __restrict x0 = x[0] + off;
-      const double* __restrict x1 = x[1] + off;
-      const double* __restrict x2 = x[2] + off;
-      for (int i = 0; i < n; ++i) y[i] = src[i] + ((a0 * x0[i] + a1 * x1[i]) + a2 * x2[i]);
+    case 3:
+      multiAxpyPass<3>(n, a, x, src, y, off);
       break;
-    }
-    case 2: {
-      const double a0 = a[0], a1 = a[1];
-      const double* __restrict x0 = x[0] + off;
-      const double* __restrict x1 = x[1] + off;
-      for (int i = 0; i < n; ++i) y[i] = src[i] + (a0 * x0[i] + a1 * x1[i]);
+    case 2:
+      multiAxpyPass<2>(n, a, x, src, y, off);
       break;
-    }
-    case 1: {
-      const double a0 = a[0];
-      const double* __restrict x0 = x[0] + off;
-      for (int i = 0; i < n; ++i) y[i] = src[i] + a0 * x0[i];
+    case 1:
+      multiAxpyPass<1>(n, a, x, src, y, off);
       break;
-    }
     default:
       break;
   }
