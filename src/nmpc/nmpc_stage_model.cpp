@@ -70,6 +70,23 @@ NmpcStageModel::NmpcStageModel(const TrbParams& params, const NmpcConfig& config
                   g::trbo1d_contact_force_local_hess_nnz, g::trbo1d_contact_kinematics_hess_nnz}),
         0.0);
   }
+  if (trbo_) {
+    qddHess_ = {g::trbo1d_qdd_hess_nnz, g::trbo1d_qdd_hess_rows, g::trbo1d_qdd_hess_cols, nx_};
+    accHess_ = {g::trbo1d_contact_acc_hess_nnz, g::trbo1d_contact_acc_hess_rows,
+                g::trbo1d_contact_acc_hess_cols, nx_};
+    flHess_ = {g::trbo1d_contact_force_local_hess_nnz, g::trbo1d_contact_force_local_hess_rows,
+               g::trbo1d_contact_force_local_hess_cols, nx_};
+    kinHess_ = {g::trbo1d_contact_kinematics_hess_nnz, g::trbo1d_contact_kinematics_hess_rows,
+                g::trbo1d_contact_kinematics_hess_cols, nx_};
+  } else {
+    qddHess_ = {g::trb_qdd_hess_nnz, g::trb_qdd_hess_rows, g::trb_qdd_hess_cols, nx_};
+    accHess_ = {g::trb_contact_acc_hess_nnz, g::trb_contact_acc_hess_rows,
+                g::trb_contact_acc_hess_cols, nx_};
+    flHess_ = {g::trb_contact_force_local_hess_nnz, g::trb_contact_force_local_hess_rows,
+               g::trb_contact_force_local_hess_cols, nx_};
+    kinHess_ = {g::trb_contact_kinematics_hess_nnz, g::trb_contact_kinematics_hess_rows,
+                g::trb_contact_kinematics_hess_cols, nx_};
+  }
   qddPx_.resize(nq_, nx_);
   qddPu_.resize(nq_, nu_);
   accPx_.resize(6, nx_);
@@ -494,26 +511,37 @@ void NmpcStageModel::outputWeights(int k, const ocp::ConstVecRef& mu, const ocp:
   });
 }
 
-namespace {
-// Adds the lower-triangle non-zeros (row >= col, z = [x; u]) of a generated weighted Hessian
-// into the blocks, mirroring within Hxx and Huu.
-void scatterHessian(const double* nz, int nnz, const int* rows, const int* cols, int nx,
-                    ocp::MatRef& Hxx, ocp::MatRef& Hxu, ocp::MatRef& Huu) {
+NmpcStageModel::HessianScatter::HessianScatter(int nnz, const int* rows, const int* cols, int nx) {
   for (int t = 0; t < nnz; ++t) {
-    const int r = rows[t], c = cols[t];
-    const double v = nz[t];
-    if (r < nx) {
-      Hxx(r, c) += v;
-      if (r != c) Hxx(c, r) += v;
-    } else if (c < nx) {
-      Hxu(c, r - nx) += v;
-    } else {
-      Huu(r - nx, c - nx) += v;
-      if (r != c) Huu(c - nx, r - nx) += v;
-    }
+    const int r = rows[t], c = cols[t];  // lower triangle of z = [x; u]: r >= c
+    if (r < nx)
+      (r == c ? xx_diag : xx_off).push_back({t, r, c});
+    else if (c < nx)
+      xu.push_back({t, c, r - nx});
+    else
+      (r == c ? uu_diag : uu_off).push_back({t, r - nx, c - nx});
   }
 }
-}  // namespace
+
+void NmpcStageModel::HessianScatter::add(const double* nz, ocp::MatRef& Hxx, ocp::MatRef& Hxu,
+                                         ocp::MatRef& Huu) const {
+  // raw pointers and strides: through the Ref objects every store would make the compiler
+  // reload them
+  const auto addTo = [nz](ocp::MatRef& H, const std::vector<Entry>& diag,
+                          const std::vector<Entry>& off) {
+    double* h = H.data();
+    const std::ptrdiff_t ld = H.outerStride();
+    for (const Entry& e : diag) h[e.r + e.c * ld] += nz[e.t];
+    for (const Entry& e : off) {
+      const double v = nz[e.t];
+      h[e.r + e.c * ld] += v;
+      h[e.c + e.r * ld] += v;
+    }
+  };
+  addTo(Hxx, xx_diag, xx_off);
+  addTo(Hxu, xu, {});
+  addTo(Huu, uu_diag, uu_off);
+}
 
 bool NmpcStageModel::constraintHessian(int k, const ocp::ConstVecRef& x, const ocp::ConstVecRef& u,
                                        const ocp::ConstVecRef& lam_next, const ocp::ConstVecRef& mu,
@@ -524,30 +552,26 @@ bool NmpcStageModel::constraintHessian(int k, const ocp::ConstVecRef& x, const o
   const double* p = p_[k].data();
   const bool has_u = k < N_;
   double* nz = sc.hnz.data();
-#define PEDI_HESS(fn, ...)                                                                         \
-  do {                                                                                             \
-    if (trbo_) {                                                                                   \
-      g::trbo1d_##fn##_hess_nz(__VA_ARGS__, nz);                                                   \
-      scatterHessian(nz, g::trbo1d_##fn##_hess_nnz, g::trbo1d_##fn##_hess_rows,                    \
-                     g::trbo1d_##fn##_hess_cols, nx_, Hxx, Hxu, Huu);                              \
-    } else {                                                                                       \
-      g::trb_##fn##_hess_nz(__VA_ARGS__, nz);                                                      \
-      scatterHessian(nz, g::trb_##fn##_hess_nnz, g::trb_##fn##_hess_rows, g::trb_##fn##_hess_cols, \
-                     nx_, Hxx, Hxu, Huu);                                                          \
-    }                                                                                              \
+#define PEDI_HESS(fn, scatter, ...)              \
+  do {                                           \
+    if (trbo_)                                   \
+      g::trbo1d_##fn##_hess_nz(__VA_ARGS__, nz); \
+    else                                         \
+      g::trb_##fn##_hess_nz(__VA_ARGS__, nz);    \
+    scatter.add(nz, Hxx, Hxu, Huu);              \
   } while (0)
   if (has_u) {
     if (lam_next.size() != nx_) return false;
     // lam' F with q+ = q + dt (v + dt qdd), v+ = v + dt qdd: only qdd is curved
     const double dt = cfg_.dt;
     for (int i = 0; i < nq_; ++i) sc.wq[i] = dt * dt * lam_next[i] + dt * lam_next[nq_ + i];
-    PEDI_HESS(qdd, x.data(), u.data(), p, sc.wq.data());
+    PEDI_HESS(qdd, qddHess_, x.data(), u.data(), p, sc.wq.data());
   }
   bool acc, fl, kin;
   outputWeights(k, mu, z, acc, fl, kin);
-  if (has_u && acc) PEDI_HESS(contact_acc, x.data(), u.data(), p, sc.wacc.data());
-  if (has_u && fl) PEDI_HESS(contact_force_local, x.data(), u.data(), p, sc.wfl.data());
-  if (kin) PEDI_HESS(contact_kinematics, x.data(), p, sc.wkin.data());
+  if (has_u && acc) PEDI_HESS(contact_acc, accHess_, x.data(), u.data(), p, sc.wacc.data());
+  if (has_u && fl) PEDI_HESS(contact_force_local, flHess_, x.data(), u.data(), p, sc.wfl.data());
+  if (kin) PEDI_HESS(contact_kinematics, kinHess_, x.data(), p, sc.wkin.data());
 #undef PEDI_HESS
   return true;
 }

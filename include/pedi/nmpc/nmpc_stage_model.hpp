@@ -114,6 +114,19 @@ class NmpcStageModel final : public ocp::StageModel {
   Scratch& scratch() { return scratch_[std::min(ocp::currentStageWorker(), kMaxWorkers - 1)]; }
   // structural patterns of the generated functions
   Pattern qddPx_, qddPu_, accPx_, accPu_, flPx_, flPu_, kinPx_;
+  /// Where a generated weighted Hessian's lower-triangle non-zeros go in the blocks Hxx, Hxu,
+  /// Huu (z = [x; u]), split once at construction so that adding them is branch-free: entries
+  /// on a diagonal, below it (added at (r, c) and mirrored to (c, r)), and of the x-u block.
+  struct HessianScatter {
+    struct Entry {
+      int t, r, c;  // non-zero index; row and column within the block
+    };
+    std::vector<Entry> xx_diag, xx_off, xu, uu_diag, uu_off;
+    HessianScatter() = default;
+    HessianScatter(int nnz, const int* rows, const int* cols, int nx);
+    void add(const double* nz, ocp::MatRef& Hxx, ocp::MatRef& Hxu, ocp::MatRef& Huu) const;
+  };
+  HessianScatter qddHess_, accHess_, flHess_, kinHess_;
   /// The generated functions whose outputs the curved constraint rows are linear in.
   enum class CurvedOutput : unsigned char { ContactAcc, ContactForceLocal, ContactKinematics };
   template <class F>
