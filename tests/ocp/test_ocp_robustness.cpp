@@ -195,6 +195,74 @@ TEST(OcpInvalidInput, NanStateWrongSizesBadBounds) {
 }
 
 namespace {
+// The wheeled model declared safe for concurrent stages (it keeps no scratch), so that a solver
+// with num_threads = 2 starts its helper and checks the problem's stages on both threads.
+class ConcurrentWheeled : public WheeledPlanarModel {
+ public:
+  using WheeledPlanarModel::WheeledPlanarModel;
+  int maxConcurrentStages() const override { return 2; }
+};
+}  // namespace
+
+// check() and its parts (checkSizes(), checkStage(k)) agree on every kind of bad data, and the
+// two-thread solver, which uses the parts, rejects what the one-thread solver rejects.
+TEST(OcpInvalidInput, TwoThreadsRejectTheSameInputs) {
+  const int N = 20;
+  const OcpProblem base = WheeledPlanarModel::makeProblem(N);
+  OcpProblem p(N, std::make_shared<ConcurrentWheeled>(N));
+  p.cost = base.cost;
+  p.u_lb = base.u_lb;
+  p.u_ub = base.u_ub;
+  p.x_lb = base.x_lb;
+  p.x_ub = base.x_ub;
+  p.x0 = base.x0;
+  RiccatiIpmOptions o;
+  o.num_threads = 2;
+  RiccatiIpmSolver s2(p, o);
+  RiccatiIpmSolver s1(p);
+  auto parts = [&] {
+    const ProblemCheck sizes = p.checkSizes();
+    if (sizes != ProblemCheck::Ok) return sizes;
+    for (int k = 0; k <= N; ++k) {
+      const ProblemCheck r = p.checkStage(k);
+      if (r != ProblemCheck::Ok) return r;
+    }
+    return ProblemCheck::Ok;
+  };
+  auto expectRejected = [&](const char* what) {
+    EXPECT_NE(p.check(), ProblemCheck::Ok) << what;
+    EXPECT_EQ(p.check(), parts()) << what;
+    EXPECT_EQ(s1.solve(), SolverStatus::InvalidInput) << what;
+    EXPECT_EQ(s2.solve(), SolverStatus::InvalidInput) << what;
+    EXPECT_EQ(s2.prepare(), SolverStatus::InvalidInput) << what;
+  };
+  const Eigen::VectorXd x0 = p.x0;
+  p.x0[1] = kNan;
+  expectRejected("NaN x0");
+  p.x0 = Eigen::VectorXd::Zero(4);
+  expectRejected("x0 size");
+  p.x0 = x0;
+  p.cost[3].x_ref.resize(3);
+  expectRejected("x_ref size");
+  p.cost[3].x_ref = x0;
+  p.u_lb[2][0] = 5.0;
+  p.u_ub[2][0] = 4.0;
+  expectRejected("bounds crossed at stage 2");
+  p.u_ub[2][0] = 6.0;
+  p.cost[4].Q(0, 0) = std::numeric_limits<double>::infinity();
+  expectRejected("Inf weight at stage 4");
+  p.cost[4].Q(0, 0) = 1.0;
+  p.x_lb[N][2] = kNan;
+  expectRejected("NaN bound at the terminal stage");
+  p.x_lb[N][2] = -std::numeric_limits<double>::infinity();
+  EXPECT_EQ(p.check(), ProblemCheck::Ok);
+  EXPECT_EQ(s1.solve(), SolverStatus::Solved);
+  EXPECT_EQ(s2.solve(), SolverStatus::Solved);
+  // the same iterates on both (docs/ocp_solver.md, two threads)
+  for (int k = 0; k <= N; ++k) EXPECT_EQ(s1.solution().x[k], s2.solution().x[k]) << k;
+}
+
+namespace {
 // The wheeled model with an extra, contradictory inequality pair on one stage
 // (fz <= 50 and fz >= 60), or a state-only equality at stage 0 that x0 violates.
 class InfeasibleWheeled : public WheeledPlanarModel {
