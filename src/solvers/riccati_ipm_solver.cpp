@@ -440,11 +440,10 @@ struct RiccatiIpmSolver::Impl {
   }
 
   // The problem's data check, which also finds the stages whose cost Hessian is diagonal (in
-  // the same pass over the weights: the solver's working set evicts them between calls). The
-  // stages are checked on both threads when there is a helper: streaming the weights (~300 KB
-  // at N = 25) back into the caches is most of the check's time.
+  // the same pass over the weights: the solver's working set evicts them between calls).
   bool checkProblem() { return prob.check(&cost_diagonal) == ProblemCheck::Ok; }
-  // checkProblem() then setup(), per stage on both threads when there is a helper.
+  // checkProblem() then setup(); per stage on both threads when there is a helper (streaming
+  // the weights, ~300 KB at N = 25, back into the caches is most of the check's time).
   bool checkAndSetup() {
     if (!helper) return checkProblem() && setup();
     if (prob.checkSizes() != ProblemCheck::Ok) return false;
@@ -469,43 +468,41 @@ struct RiccatiIpmSolver::Impl {
   }
   bool setupStage(int k, bool with_cost) {
     StageModel& model = prob.model();
-    {
-      Work& w = wk[k];
-      w.nc = model.numEqualities(k);
-      w.ng = model.numInequalities(k);
-      if (w.nc < 0 || w.nc > w.nc_max || w.ng < 0 || w.ng > w.ng_max) return false;
-      w.nb = 0;
-      auto addBound = [&](int idx, double sgn, double val) {
-        w.bidx[w.nb] = idx;
-        w.bsgn[w.nb] = sgn;
-        w.bval[w.nb] = val;
-        ++w.nb;
-      };
-      if (k < N) {
-        for (int i = 0; i < nu; ++i) {
-          if (prob.u_lb[k][i] > -kInf) addBound(i, -1.0, prob.u_lb[k][i]);
-          if (prob.u_ub[k][i] < kInf) addBound(i, 1.0, prob.u_ub[k][i]);
-        }
+    Work& w = wk[k];
+    w.nc = model.numEqualities(k);
+    w.ng = model.numInequalities(k);
+    if (w.nc < 0 || w.nc > w.nc_max || w.ng < 0 || w.ng > w.ng_max) return false;
+    w.nb = 0;
+    auto addBound = [&](int idx, double sgn, double val) {
+      w.bidx[w.nb] = idx;
+      w.bsgn[w.nb] = sgn;
+      w.bval[w.nb] = val;
+      ++w.nb;
+    };
+    if (k < N) {
+      for (int i = 0; i < nu; ++i) {
+        if (prob.u_lb[k][i] > -kInf) addBound(i, -1.0, prob.u_lb[k][i]);
+        if (prob.u_ub[k][i] < kInf) addBound(i, 1.0, prob.u_ub[k][i]);
       }
-      if (k > 0) {
-        for (int i = 0; i < nx; ++i) {
-          if (prob.x_lb[k][i] > -kInf) addBound(w.nu + i, -1.0, prob.x_lb[k][i]);
-          if (prob.x_ub[k][i] < kInf) addBound(w.nu + i, 1.0, prob.x_ub[k][i]);
-        }
-      }
-      if (!with_cost) return true;
-      const StageCost& c = prob.cost[k];
-      // The cost Hessian [R M'; M Q] is read from prob.cost where needed (not copied here);
-      // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
-      // Must follow checkProblem().
-      w.hdiag.head(w.nu) = c.R.diagonal();
-      w.hdiag.tail(nx) = c.Q.diagonal();
-      w.hcost_diagonal = cost_diagonal[k] != 0;  // from checkProblem()
-      w.wref.head(w.nu) = c.u_ref;
-      w.wref.tail(nx) = c.x_ref;
-      w.lin.head(w.nu) = c.r;
-      w.lin.tail(nx) = c.q;
     }
+    if (k > 0) {
+      for (int i = 0; i < nx; ++i) {
+        if (prob.x_lb[k][i] > -kInf) addBound(w.nu + i, -1.0, prob.x_lb[k][i]);
+        if (prob.x_ub[k][i] < kInf) addBound(w.nu + i, 1.0, prob.x_ub[k][i]);
+      }
+    }
+    if (!with_cost) return true;
+    const StageCost& c = prob.cost[k];
+    // The cost Hessian [R M'; M Q] is read from prob.cost where needed (not copied here);
+    // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
+    // Must follow checkProblem().
+    w.hdiag.head(w.nu) = c.R.diagonal();
+    w.hdiag.tail(nx) = c.Q.diagonal();
+    w.hcost_diagonal = cost_diagonal[k] != 0;  // from checkProblem()
+    w.wref.head(w.nu) = c.u_ref;
+    w.wref.tail(nx) = c.x_ref;
+    w.lin.head(w.nu) = c.r;
+    w.lin.tail(nx) = c.q;
     return true;
   }
 
