@@ -32,9 +32,7 @@ constexpr bool kCholeskyProduct = false;
 constexpr bool kCholeskyProduct = true;
 #endif
 
-// One pass of multiAxpyFrom(): y[0, n) = src[0, n) + sum_{t < M} a[t] x[t][off, off + n), the
-// terms summed pairwise. Always inlined, so it is vectorised for the caller's clone; `ivdep`
-// because the x[t] never overlap y (y == src is the in-place case, same index).
+// sum_{t < M} c[t] p[t][i], summed pairwise (two halves, recursively).
 template <int M>
 __attribute__((always_inline)) inline double pairwiseSum(const double* c, const double* const* p,
                                                          int i) {
@@ -45,6 +43,9 @@ __attribute__((always_inline)) inline double pairwiseSum(const double* c, const 
     return pairwiseSum<H>(c, p, i) + pairwiseSum<M - H>(c + H, p + H, i);
   }
 }
+// One pass of multiAxpyFrom(): y[0, n) = src[0, n) + sum_{t < M} a[t] x[t][off, off + n).
+// Always inlined, so it is vectorised for the caller's clone; `ivdep` because the x[t] never
+// overlap y (y == src is the in-place case, same index).
 template <int M>
 __attribute__((always_inline)) inline void multiAxpyPass(int n, const double* a,
                                                          const double* const* x, const double* src,
@@ -271,7 +272,7 @@ struct RiccatiIpmSolver::Impl {
   SolverStats st;
   SolverStatus status = SolverStatus::InvalidInput;
   bool have_guess = false;
-  std::vector<char> cost_diagonal;        // per stage, from checkProblem()
+  std::vector<char> cost_diagonal;        // per stage, from checkAndSetup()
   std::vector<ProblemCheck> stage_check;  // per stage, checkAndSetup() with a helper
   bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
   bool have_duals = false;
@@ -440,12 +441,11 @@ struct RiccatiIpmSolver::Impl {
   }
 
   // The problem's data check, which also finds the stages whose cost Hessian is diagonal (in
-  // the same pass over the weights: the solver's working set evicts them between calls).
-  bool checkProblem() { return prob.check(&cost_diagonal) == ProblemCheck::Ok; }
-  // checkProblem() then setup(); per stage on both threads when there is a helper (streaming
-  // the weights, ~300 KB at N = 25, back into the caches is most of the check's time).
+  // the same pass over the weights: the solver's working set evicts them between calls), then
+  // setup(); per stage on both threads when there is a helper (streaming the weights, ~300 KB
+  // at N = 25, back into the caches is most of the check's time).
   bool checkAndSetup() {
-    if (!helper) return checkProblem() && setup();
+    if (!helper) return prob.check(&cost_diagonal) == ProblemCheck::Ok && setup();
     if (prob.checkSizes() != ProblemCheck::Ok) return false;
     forEachStage([&](int k) {
       stage_check[k] = prob.checkStage(k, &cost_diagonal[k]);
@@ -495,10 +495,10 @@ struct RiccatiIpmSolver::Impl {
     const StageCost& c = prob.cost[k];
     // The cost Hessian [R M'; M Q] is read from prob.cost where needed (not copied here);
     // diagonal (the usual case) when R, Q have exact zeros off the diagonal and M is zero.
-    // Must follow checkProblem().
+    // Must follow the data check (checkAndSetup()).
     w.hdiag.head(w.nu) = c.R.diagonal();
     w.hdiag.tail(nx) = c.Q.diagonal();
-    w.hcost_diagonal = cost_diagonal[k] != 0;  // from checkProblem()
+    w.hcost_diagonal = cost_diagonal[k] != 0;  // from the data check
     w.wref.head(w.nu) = c.u_ref;
     w.wref.tail(nx) = c.x_ref;
     w.lin.head(w.nu) = c.r;
@@ -512,6 +512,12 @@ struct RiccatiIpmSolver::Impl {
     return idx < wk[k].nu ? v.u[idx] : v.x[idx - wk[k].nu];
   }
 
+  // out = p_{k+1} + P_{k+1} v, the gradient of the cost-to-go of stage k+1 at v (k < N), as
+  // one multi-axpy over P_{k+1}'s columns.
+  void costToGoGradient(int k, const VectorXd& v, VectorXd& out) const {
+    multiAxpyFrom(nx, nx, v.data(), wk[k].pn_cols.data(), wk[k + 1].p.data(), out.data());
+  }
+
   // y += [B A]' v (nv) and y += B du + A dx (nx), over BA's structural non-zeros when sparse
   // (`val`: e's non-zeros already gathered, as condenseStage() leaves them in w.ba_val).
   void addBAtransposeTimes(const Work& w, const Eval& e, const VectorXd& v, VectorXd& y,
@@ -522,22 +528,23 @@ struct RiccatiIpmSolver::Impl {
     }
     const int* cp = w.ba_colptr.data();
     const int* ri = w.ba_row.data();
-    const int* lin = w.ba_lin.data();
-    const double* ba = e.BA.data();
-    for (int j = 0; j < w.nv; ++j) {
-      // two partial sums: the columns hold ~6 non-zeros, a single chain would be latency-bound
-      double acc0 = 0.0, acc1 = 0.0;
-      int t = cp[j];
-      if (val) {
+    auto columnDots = [&](auto value) {  // value(t): the t-th non-zero
+      for (int j = 0; j < w.nv; ++j) {
+        // two partial sums: the columns hold ~6 non-zeros, one chain would be latency-bound
+        double acc0 = 0.0, acc1 = 0.0;
+        int t = cp[j];
         for (; t + 1 < cp[j + 1]; t += 2)
-          acc0 += val[t] * v[ri[t]], acc1 += val[t + 1] * v[ri[t + 1]];
-        if (t < cp[j + 1]) acc0 += val[t] * v[ri[t]];
-      } else {
-        for (; t + 1 < cp[j + 1]; t += 2)
-          acc0 += ba[lin[t]] * v[ri[t]], acc1 += ba[lin[t + 1]] * v[ri[t + 1]];
-        if (t < cp[j + 1]) acc0 += ba[lin[t]] * v[ri[t]];
+          acc0 += value(t) * v[ri[t]], acc1 += value(t + 1) * v[ri[t + 1]];
+        if (t < cp[j + 1]) acc0 += value(t) * v[ri[t]];
+        y[j] += acc0 + acc1;
       }
-      y[j] += acc0 + acc1;
+    };
+    if (val) {
+      columnDots([val](int t) { return val[t]; });
+    } else {
+      const int* lin = w.ba_lin.data();
+      const double* ba = e.BA.data();
+      columnDots([lin, ba](int t) { return ba[lin[t]]; });
     }
   }
   void addBATimes(const Work& w, const Eval& e, const VectorXd& du, const VectorXd& dx,
@@ -933,7 +940,7 @@ struct RiccatiIpmSolver::Impl {
                         &rs.Ha(j, j));
           rs.Ha(j, j) += delta;
         }
-        multiAxpyFrom(nx, nx, w.b.data(), w.pn_cols.data(), wn.p.data(), w.tx.data());
+        costToGoGradient(k, w.b, w.tx);
         addBAtransposeTimes(w, e, w.tx, w.hg, val);
       } else {
         // column copies of the lower triangle (Eigen's triangular assignment goes entry by entry)
@@ -1189,11 +1196,9 @@ struct RiccatiIpmSolver::Impl {
     }
     for (int k = N - 1; k >= 0; --k) {
       Work& w = wk[k];
-      const Work& wn = wk[k + 1];
       const int nv = w.nv, na = nv + 1, rho = w.rho, n2 = na - rho, nz = nu - rho, a = n2 - 1;
       w.hg = w.h;
-      w.tx = wn.p;
-      w.tx.noalias() += wn.P * w.b;
+      costToGoGradient(k, w.b, w.tx);
       addBAtransposeTimes(w, evf[k], w.tx, w.hg);
       chordElimination(k);
       const int* pidx = w.pidx.data();
@@ -1360,7 +1365,7 @@ struct RiccatiIpmSolver::Impl {
       // state propagation and dynamics multiplier
       wn.dx = w.b;
       addBATimes(w, em[k], w.du, w.dx, wn.dx);
-      multiAxpyFrom(nx, nx, wn.dx.data(), w.pn_cols.data(), wn.p.data(), wn.lamN.data());
+      costToGoGradient(k, wn.dx, wn.lamN);
       if (wn.mk > 0) wn.lamN.noalias() += wn.Gp.topRows(wn.mk).transpose() * wn.nuv.head(wn.mk);
     }
     {
@@ -2006,7 +2011,7 @@ SolverStatus RiccatiIpmSolver::feedback(const Eigen::Ref<const Eigen::VectorXd>&
 
 bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
   Impl& I = *impl_;
-  if (!I.checkProblem() || !I.setup()) return false;
+  if (!I.checkAndSetup()) return false;
   if (!I.have_guess) I.coldStart();
   if (!I.evaluate(I.cur, I.ev, true)) return false;
   if (!I.have_guess) {
@@ -2023,7 +2028,7 @@ bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
 
 bool RiccatiIpmSolver::debugChordStep(double mu, NewtonSystemDump& out) {
   Impl& I = *impl_;
-  if (!I.have_guess || !I.checkProblem() || !I.setup()) return false;
+  if (!I.have_guess || !I.checkAndSetup()) return false;
   I.evt = I.ev;  // the factorisation's evaluation
   if (!I.evaluate(I.cur, I.ev, true)) return false;
   I.mu = mu;
