@@ -4,6 +4,8 @@
 
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <utility>
 
 #include "ocp/ocp_test_problems.hpp"
 #include "ocp/ocp_test_utils.hpp"
@@ -202,20 +204,27 @@ class ConcurrentWheeled : public WheeledPlanarModel {
   using WheeledPlanarModel::WheeledPlanarModel;
   int maxConcurrentStages() const override { return 2; }
 };
-}  // namespace
 
-// check() and its parts (checkSizes(), checkStage(k)) agree on every kind of bad data, and the
-// two-thread solver, which uses the parts, rejects what the one-thread solver rejects.
-TEST(OcpInvalidInput, TwoThreadsRejectTheSameInputs) {
-  const int N = 20;
+// WheeledPlanarModel::makeProblem(N)'s data (weights, references, bounds, x0) on a problem
+// with another model of the same sizes.
+OcpProblem wheeledProblemOn(std::shared_ptr<StageModel> model, int N) {
   const OcpProblem base = WheeledPlanarModel::makeProblem(N);
-  OcpProblem p(N, std::make_shared<ConcurrentWheeled>(N));
+  OcpProblem p(N, std::move(model));
   p.cost = base.cost;
   p.u_lb = base.u_lb;
   p.u_ub = base.u_ub;
   p.x_lb = base.x_lb;
   p.x_ub = base.x_ub;
   p.x0 = base.x0;
+  return p;
+}
+}  // namespace
+
+// check() and its parts (checkSizes(), checkStage(k)) agree on every kind of bad data, and the
+// two-thread solver, which uses the parts, rejects what the one-thread solver rejects.
+TEST(OcpInvalidInput, TwoThreadsRejectTheSameInputs) {
+  const int N = 20;
+  OcpProblem p = wheeledProblemOn(std::make_shared<ConcurrentWheeled>(N), N);
   RiccatiIpmOptions o;
   o.num_threads = 2;
   RiccatiIpmSolver s2(p, o);
@@ -308,15 +317,7 @@ class InfeasibleWheeled : public WheeledPlanarModel {
 };
 
 OcpProblem infeasibleProblem(int mode) {
-  OcpProblem base = WheeledPlanarModel::makeProblem(20);
-  OcpProblem p(20, std::make_shared<InfeasibleWheeled>(20, mode));
-  p.cost = base.cost;
-  p.u_lb = base.u_lb;
-  p.u_ub = base.u_ub;
-  p.x_lb = base.x_lb;
-  p.x_ub = base.x_ub;
-  p.x0 = base.x0;
-  return p;
+  return wheeledProblemOn(std::make_shared<InfeasibleWheeled>(20, mode), 20);
 }
 }  // namespace
 
