@@ -229,8 +229,10 @@ struct RiccatiIpmSolver::Impl {
     // per inequality row: its slack and multiplier are re-initialised as in a cold start at the
     // next initialisation (set by shift() where the row has no counterpart in stage k+1)
     std::vector<char> cold;
-    std::vector<int> gnz;             // non-zero columns of one inequality row (condense)
-    std::vector<double> gnzval;       // and their values
+    // G's non-zeros at the last condensation (the factorisation point), row-compressed: row i
+    // holds columns gcol[t] and values gval[t] for t in [growptr[i], growptr[i+1])
+    std::vector<int> growptr, gcol;
+    std::vector<double> gval;
     std::vector<double> mcoef;        // multiAxpy coefficients (scratch)
     std::vector<const double*> mptr;  // multiAxpy sources (scratch)
     bool hcost_diagonal = false;
@@ -344,8 +346,9 @@ struct RiccatiIpmSolver::Impl {
       w.bsgn.assign(2 * w.nv, 0.0);
       w.bval.assign(2 * w.nv, 0.0);
       w.cold.assign(w.ni_max, 0);
-      w.gnz.assign(w.nv, 0);
-      w.gnzval.assign(w.nv, 0.0);
+      w.growptr.assign(w.ng_max + 1, 0);
+      w.gcol.assign(static_cast<size_t>(w.ng_max) * w.nv, 0);
+      w.gval.assign(static_cast<size_t>(w.ng_max) * w.nv, 0.0);
       w.mcoef.assign(std::max(w.nv, 2 * w.nu) + 1, 0.0);
       w.mptr.assign(std::max(w.nv, 2 * w.nu) + 1, nullptr);
       w.hdiag = VectorXd::Zero(w.nv);
@@ -518,8 +521,8 @@ struct RiccatiIpmSolver::Impl {
     multiAxpyFrom(nx, nx, v.data(), wk[k].pn_cols.data(), wk[k + 1].p.data(), out.data());
   }
 
-  // y += [B A]' v (nv) and y += B du + A dx (nx), over BA's structural non-zeros when sparse
-  // (`val`: e's non-zeros already gathered, as condenseStage() leaves them in w.ba_val).
+  // y += [B A]' v (nv), over BA's structural non-zeros when sparse (`val`: e's non-zeros
+  // already gathered, as condenseStage() leaves them in w.ba_val for the factorisation's e).
   void addBAtransposeTimes(const Work& w, const Eval& e, const VectorXd& v, VectorXd& y,
                            const double* val = nullptr) const {
     if (!w.sparse_ba) {
@@ -547,8 +550,9 @@ struct RiccatiIpmSolver::Impl {
       columnDots([lin, ba](int t) { return ba[lin[t]]; });
     }
   }
-  void addBATimes(const Work& w, const Eval& e, const VectorXd& du, const VectorXd& dx,
-                  VectorXd& y) const {
+  // y += B du + A dx (nx), the same way.
+  void addBATimes(const Work& w, const Eval& e, const VectorXd& du, const VectorXd& dx, VectorXd& y,
+                  const double* val = nullptr) const {
     if (!w.sparse_ba) {
       y.noalias() += e.BA.leftCols(nu) * du;
       y.noalias() += e.BA.rightCols(nx) * dx;
@@ -556,9 +560,18 @@ struct RiccatiIpmSolver::Impl {
     }
     const int* cp = w.ba_colptr.data();
     const int* ri = w.ba_row.data();
-    for (int j = 0; j < w.nv; ++j) {
-      const double s = j < nu ? du[j] : dx[j - nu];
-      for (int t = cp[j]; t < cp[j + 1]; ++t) y[ri[t]] += e.BA(ri[t], j) * s;
+    auto columnAxpys = [&](auto value) {  // value(t): the t-th non-zero
+      for (int j = 0; j < w.nv; ++j) {
+        const double s = j < nu ? du[j] : dx[j - nu];
+        for (int t = cp[j]; t < cp[j + 1]; ++t) y[ri[t]] += value(t) * s;
+      }
+    };
+    if (val) {
+      columnAxpys([val](int t) { return val[t]; });
+    } else {
+      const int* lin = w.ba_lin.data();
+      const double* ba = e.BA.data();
+      columnAxpys([lin, ba](int t) { return ba[lin[t]]; });
     }
   }
 
@@ -818,22 +831,29 @@ struct RiccatiIpmSolver::Impl {
     // H += G' Sigma G (lower triangle; the recursion reads only that) over the non-zeros of
     // each row: constraint rows touch a few variables (friction faces ~12 of 42), so this is
     // ~10x fewer multiply-adds than the dense rank update.
-    int* nzi = w.gnz.data();
-    double* gv = w.gnzval.data();
+    // The rows' non-zeros are kept (growptr, gcol, gval) for the products with G of this
+    // factorisation (h here, the chord right-hand side, the slack step): read from the rows of
+    // the column-major G, they cost a strided pass each.
+    int nnz = 0;
     for (int i = 0; i < w.ng; ++i) {
+      w.growptr[i] = nnz;
+      int* nzi = w.gcol.data() + nnz;
+      double* gv = w.gval.data() + nnz;
       int n = 0;
       for (int j = 0; j < w.nv; ++j) {
         const double g = e.G(i, j);
         if (g != 0.0) nzi[n] = j, gv[n++] = g;
       }
-      const double sg = w.sig[i];
+      nnz += n;
+      const double sg = w.sig[i], ci = w.coef[i];
       for (int a = 0; a < n; ++a) {
         const double ga = sg * gv[a];
         double* hcol = &w.H(0, nzi[a]);
         for (int b = a; b < n; ++b) hcol[nzi[b]] += ga * gv[b];
+        w.h[nzi[a]] += ci * gv[a];
       }
     }
-    if (w.ng > 0) w.h.noalias() += e.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
+    w.growptr[w.ng] = nnz;
     for (int j = 0; j < w.nb; ++j) {
       const int idx = w.bidx[j];
       w.H(idx, idx) += w.sig[w.ng + j];
@@ -1146,7 +1166,7 @@ struct RiccatiIpmSolver::Impl {
     w.h.tail(nx) += v.lam;
     if (k < N) {
       w.tx = -cur[k + 1].lam;
-      addBAtransposeTimes(w, ef, w.tx, w.h);
+      addBAtransposeTimes(w, ef, w.tx, w.h, w.ba_val.data());
     }
     if (w.nc > 0) w.h.noalias() -= ef.C.topRows(w.nc).transpose() * v.mu.head(w.nc);
     const int n = ni(k);
@@ -1154,7 +1174,8 @@ struct RiccatiIpmSolver::Impl {
       w.rg[i] = ineqValue(v, e, k, i) + v.s[i];
       w.coef[i] = (mu_ - v.s[i] * v.z[i]) / w.sfact[i] + w.sig[i] * w.rg[i];
     }
-    if (w.ng > 0) w.h.noalias() += ef.G.topRows(w.ng).transpose() * w.coef.head(w.ng);
+    for (int i = 0; i < w.ng; ++i)
+      for (int t = w.growptr[i]; t < w.growptr[i + 1]; ++t) w.h[w.gcol[t]] += w.gval[t] * w.coef[i];
     for (int j = 0; j < w.nb; ++j) w.h[w.bidx[j]] += w.bsgn[j] * w.coef[w.ng + j];
     if (k < N) w.b = e.f - cur[k + 1].x;
   }
@@ -1199,7 +1220,7 @@ struct RiccatiIpmSolver::Impl {
       const int nv = w.nv, na = nv + 1, rho = w.rho, n2 = na - rho, nz = nu - rho, a = n2 - 1;
       w.hg = w.h;
       costToGoGradient(k, w.b, w.tx);
-      addBAtransposeTimes(w, evf[k], w.tx, w.hg);
+      addBAtransposeTimes(w, evf[k], w.tx, w.hg, w.ba_val.data());
       chordElimination(k);
       const int* pidx = w.pidx.data();
       for (int t = rho - 1; t >= 0; --t) {
@@ -1364,7 +1385,7 @@ struct RiccatiIpmSolver::Impl {
       }
       // state propagation and dynamics multiplier
       wn.dx = w.b;
-      addBATimes(w, em[k], w.du, w.dx, wn.dx);
+      addBATimes(w, em[k], w.du, w.dx, wn.dx, w.ba_val.data());
       costToGoGradient(k, wn.dx, wn.lamN);
       if (wn.mk > 0) wn.lamN.noalias() += wn.Gp.topRows(wn.mk).transpose() * wn.nuv.head(wn.mk);
     }
@@ -1387,11 +1408,14 @@ struct RiccatiIpmSolver::Impl {
       Work& w = wk[k];
       const Vars& v = cur[k];
       const int n = ni(k);
-      if (w.ng > 0) {
-        auto dsg = w.ds.head(w.ng);
-        dsg.noalias() = em[k].G.topRows(w.ng).rightCols(nx) * w.dx;
-        if (w.nu > 0) dsg.noalias() += em[k].G.topRows(w.ng).leftCols(w.nu) * w.du;
-        dsg = -dsg;
+      // ds = -G [du; dx] over G's non-zeros at the factorisation (em's)
+      for (int i = 0; i < w.ng; ++i) {
+        double acc = 0.0;
+        for (int t = w.growptr[i]; t < w.growptr[i + 1]; ++t) {
+          const int j = w.gcol[t];
+          acc += w.gval[t] * (j < w.nu ? w.du[j] : w.dx[j - w.nu]);
+        }
+        w.ds[i] = -acc;
       }
       for (int j = 0; j < w.nb; ++j) {
         const int idx = w.bidx[j];
