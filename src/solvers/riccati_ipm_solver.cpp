@@ -226,6 +226,7 @@ struct RiccatiIpmSolver::Impl {
     VectorXd gp;
     // step
     VectorXd dx, du, lamN, muN, ds, dz, up, eta, etat, gv, nuv;
+    VectorXd dw;  // [du; dx] (slack step)
     // per inequality row: its slack and multiplier are re-initialised as in a cold start at the
     // next initialisation (set by shift() where the row has no counterpart in stage k+1)
     std::vector<char> cold;
@@ -233,6 +234,11 @@ struct RiccatiIpmSolver::Impl {
     // holds columns gcol[t] and values gval[t] for t in [growptr[i], growptr[i+1])
     std::vector<int> growptr, gcol;
     std::vector<double> gval;
+    // the same non-zeros in column order (row gcr[t], column gcc[t], value gcv[t]): a flat loop
+    // over them computes G v without the short per-row loops and with no two consecutive
+    // updates of one row
+    std::vector<int> gcr, gcc, gcstart;
+    std::vector<double> gcv;
     std::vector<double> mcoef;        // multiAxpy coefficients (scratch)
     std::vector<const double*> mptr;  // multiAxpy sources (scratch)
     bool hcost_diagonal = false;
@@ -290,6 +296,8 @@ struct RiccatiIpmSolver::Impl {
   // flags of its look-ahead condensation
   std::unique_ptr<HelperThread> helper;
   std::unique_ptr<std::atomic<int>[]> ready;  // per stage: 0 pending, 1 condensed, 2 failed
+  // per stage: the forward pass has written its du and dx (the helper's slack steps follow)
+  std::unique_ptr<std::atomic<int>[]> stepped;
   struct LookAhead {
     std::atomic<bool> failed{false};
     double mu = 0.0;
@@ -349,6 +357,10 @@ struct RiccatiIpmSolver::Impl {
       w.growptr.assign(w.ng_max + 1, 0);
       w.gcol.assign(static_cast<size_t>(w.ng_max) * w.nv, 0);
       w.gval.assign(static_cast<size_t>(w.ng_max) * w.nv, 0.0);
+      w.gcr.assign(static_cast<size_t>(w.ng_max) * w.nv, 0);
+      w.gcc.assign(static_cast<size_t>(w.ng_max) * w.nv, 0);
+      w.gcv.assign(static_cast<size_t>(w.ng_max) * w.nv, 0.0);
+      w.gcstart.assign(w.nv + 1, 0);
       w.mcoef.assign(std::max(w.nv, 2 * w.nu) + 1, 0.0);
       w.mptr.assign(std::max(w.nv, 2 * w.nu) + 1, nullptr);
       w.hdiag = VectorXd::Zero(w.nv);
@@ -380,6 +392,7 @@ struct RiccatiIpmSolver::Impl {
       w.gp = VectorXd::Zero(nx);
       w.dx = VectorXd::Zero(nx);
       w.du = VectorXd::Zero(w.nu);
+      w.dw = VectorXd::Zero(w.nv);
       w.lamN = VectorXd::Zero(nx);
       w.muN = VectorXd::Zero(w.nc_max);
       w.ds = VectorXd::Zero(w.ni_max);
@@ -405,6 +418,7 @@ struct RiccatiIpmSolver::Impl {
     readDynamicsSparsity();
     if (std::min(opt.num_threads, p.model().maxConcurrentStages()) >= 2) {
       ready = std::make_unique<std::atomic<int>[]>(N + 1);
+      stepped = std::make_unique<std::atomic<int>[]>(N + 1);
       helper = std::make_unique<HelperThread>(1);
     }
   }
@@ -854,6 +868,16 @@ struct RiccatiIpmSolver::Impl {
       }
     }
     w.growptr[w.ng] = nnz;
+    // column order by a counting sort of the row lists
+    int* start = w.gcstart.data();
+    std::fill_n(start, w.nv + 1, 0);
+    for (int t = 0; t < nnz; ++t) ++start[w.gcol[t] + 1];
+    for (int j = 0; j < w.nv; ++j) start[j + 1] += start[j];
+    for (int i = 0; i < w.ng; ++i)
+      for (int t = w.growptr[i]; t < w.growptr[i + 1]; ++t) {
+        const int q = start[w.gcol[t]]++;
+        w.gcr[q] = i, w.gcc[q] = w.gcol[t], w.gcv[q] = w.gval[t];
+      }
     for (int j = 0; j < w.nb; ++j) {
       const int idx = w.bidx[j];
       w.H(idx, idx) += w.sig[w.ng + j];
@@ -1313,9 +1337,11 @@ struct RiccatiIpmSolver::Impl {
     return awaitFlag(ready[k]) == 1;
   }
 
-  void newtonStep(const Eigen::Ref<const VectorXd>& dx0) {
+  // tau_apply > 0 (the real-time iteration): the slack steps are also applied, kept positive by
+  // the fraction tau_apply, as each stage's is computed.
+  void newtonStep(const Eigen::Ref<const VectorXd>& dx0, double tau_apply = 0.0) {
     const auto t0 = Clock::now();
-    forward(dx0, chord_step ? evt : ev);
+    forward(dx0, chord_step ? evt : ev, tau_apply);
     st.newton_time_s += seconds(t0, Clock::now());
   }
   // Right-hand sides and affine recursion of a chord step at the current iterate; the last
@@ -1347,7 +1373,29 @@ struct RiccatiIpmSolver::Impl {
   // Forward pass: primal step and new multipliers, given dx0, with the Jacobians of `em` (the
   // factorisation's).
   void forward(const Eigen::Ref<const VectorXd>& dx0) { forward(dx0, ev); }
-  void forward(const Eigen::Ref<const VectorXd>& dx0, const std::vector<Eval>& em) {
+  void forward(const Eigen::Ref<const VectorXd>& dx0, const std::vector<Eval>& em,
+               double tau_apply = 0.0) {
+    // With a helper, the slack steps follow the recursion on the helper, stage by stage: their
+    // data (G's non-zeros, Sigma, the residuals) come from the condensation, which the helper
+    // ran for most stages, so this thread neither waits for them nor pulls them across.
+    auto slacks = [this, tau_apply](int k) {
+      slackStep(k);
+      if (tau_apply > 0.0) applySlackStep(k, tau_apply);
+    };
+    auto follow = [this, &slacks](int k) {
+      awaitFlag(stepped[k]);
+      slacks(k);
+    };
+    if (helper) {
+      for (int k = 0; k <= N; ++k) stepped[k].store(0, std::memory_order_relaxed);
+      helper->begin(N + 1, follow);
+    }
+    auto stageStepped = [this, &slacks](int k) {
+      if (helper)
+        stepped[k].store(1, std::memory_order_release);
+      else
+        slacks(k);
+    };
     wk[0].dx = dx0;
     wk[0].nuv.head(wk[0].mk).setZero();
     for (int k = 0; k < N; ++k) {
@@ -1383,6 +1431,7 @@ struct RiccatiIpmSolver::Impl {
       } else {
         wn.nuv.head(w.m_next).setZero();
       }
+      stageStepped(k);
       // state propagation and dynamics multiplier
       wn.dx = w.b;
       addBATimes(w, em[k], w.du, w.dx, wn.dx, w.ba_val.data());
@@ -1403,33 +1452,48 @@ struct RiccatiIpmSolver::Impl {
         w.muN.head(w.nc) = w.eta.head(w.nc);
       }
     }
-    // slack and multiplier steps (stage-local: on both threads)
-    forEachStage([&](int k) {
-      Work& w = wk[k];
-      const Vars& v = cur[k];
-      const int n = ni(k);
-      // ds = -G [du; dx] over G's non-zeros at the factorisation (em's)
-      for (int i = 0; i < w.ng; ++i) {
-        double acc = 0.0;
-        for (int t = w.growptr[i]; t < w.growptr[i + 1]; ++t) {
-          const int j = w.gcol[t];
-          acc += w.gval[t] * (j < w.nu ? w.du[j] : w.dx[j - w.nu]);
-        }
-        w.ds[i] = -acc;
-      }
-      for (int j = 0; j < w.nb; ++j) {
-        const int idx = w.bidx[j];
-        const double dwi = idx < w.nu ? w.du[idx] : w.dx[idx - w.nu];
-        w.ds[w.ng + j] = -w.bsgn[j] * dwi;
-      }
-      for (int i = 0; i < n; ++i) {
-        w.ds[i] -= w.rg[i];
-        // chord step: the complementarity row linearised at the factorisation point (s_f, z_f),
-        // z_f ds + s_f dz = mu - s z
-        w.dz[i] = chord_step ? (mu - v.s[i] * v.z[i]) / w.sfact[i] - w.sig[i] * w.ds[i]
-                             : mu / v.s[i] - v.z[i] - w.sig[i] * w.ds[i];
-      }
-    });
+    stageStepped(N);
+    if (helper) helper->finish();
+  }
+
+  // Stage k's slack and inequality-multiplier steps from its du, dx (the forward pass calls it
+  // as soon as they are known).
+  void slackStep(int k) {
+    Work& w = wk[k];
+    const Vars& v = cur[k];
+    const int n = ni(k);
+    w.dw.head(w.nu) = w.du;
+    w.dw.segment(w.nu, nx) = w.dx;
+    // ds = -G dw - rg over G's non-zeros at the factorisation
+    const double* dw = w.dw.data();
+    double* ds = w.ds.data();
+    const double* rg = w.rg.data();
+    for (int i = 0; i < w.ng; ++i) ds[i] = -rg[i];
+    const int nnz = w.growptr[w.ng];
+    for (int t = 0; t < nnz; ++t) ds[w.gcr[t]] -= w.gcv[t] * dw[w.gcc[t]];
+    for (int j = 0; j < w.nb; ++j) ds[w.ng + j] = -w.bsgn[j] * dw[w.bidx[j]] - rg[w.ng + j];
+    // (two branch-free loops, which vectorise: the divisions are most of this)
+    const double *s = v.s.data(), *z = v.z.data(), *sig = w.sig.data();
+    double* dz = w.dz.data();
+    if (chord_step) {
+      // the complementarity row linearised at the factorisation point (s_f, z_f):
+      // z_f ds + s_f dz = mu - s z
+      const double* sf = w.sfact.data();
+      for (int i = 0; i < n; ++i) dz[i] = (mu - s[i] * z[i]) / sf[i] - sig[i] * ds[i];
+    } else {
+      for (int i = 0; i < n; ++i) dz[i] = mu / s[i] - z[i] - sig[i] * ds[i];
+    }
+  }
+
+  // The real-time iteration's update of stage k's slacks and inequality multipliers: the full
+  // step, kept positive by the fraction tau.
+  void applySlackStep(int k, double tau) {
+    const Work& w = wk[k];
+    Vars& v = cur[k];
+    for (int i = 0; i < ni(k); ++i) {
+      v.s[i] = std::max(v.s[i] + w.ds[i], (1.0 - tau) * v.s[i]);
+      v.z[i] = std::max(v.z[i] + w.dz[i], (1.0 - tau) * v.z[i]);
+    }
   }
 
   // Linear inconsistency of the step (constraint rows the recursion could not satisfy).
@@ -1905,10 +1969,10 @@ struct RiccatiIpmSolver::Impl {
     prob.x0 = x0;
     wk[0].tx = x0 - cur[0].x;
     st.model_time_s = st.hessian_time_s = st.newton_time_s = 0.0;  // this call's only
-    newtonStep(wk[0].tx);
     // Full Newton step on x, u and the equality multipliers (so that u_0 is the step's
-    // feedback law at x0); slacks and inequality multipliers are kept positive componentwise.
-    const double tau = std::max(opt.tau_min, 1.0 - mu);
+    // feedback law at x0); slacks and inequality multipliers are kept positive componentwise,
+    // by the forward pass.
+    newtonStep(wk[0].tx, std::max(opt.tau_min, 1.0 - mu));
     for (int k = 0; k <= N; ++k) {
       Work& w = wk[k];
       Vars& v = cur[k];
@@ -1916,10 +1980,6 @@ struct RiccatiIpmSolver::Impl {
       if (w.nu > 0) v.u += w.du;
       v.lam = w.lamN;
       if (w.nc > 0) v.mu.head(w.nc) = w.muN.head(w.nc);
-      for (int i = 0; i < ni(k); ++i) {
-        v.s[i] = std::max(v.s[i] + w.ds[i], (1.0 - tau) * v.s[i]);
-        v.z[i] = std::max(v.z[i] + w.dz[i], (1.0 - tau) * v.z[i]);
-      }
     }
     prepared = false;
     writeSolution();
