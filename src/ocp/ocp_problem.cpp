@@ -7,6 +7,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "common/finite_block.hpp"
 #include "common/target_clones.hpp"
 
 namespace pedi::ocp {
@@ -14,12 +15,6 @@ namespace pedi::ocp {
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-template <class D>
-bool finite(const Eigen::DenseBase<D>& m) {
-  // one vectorised pass: a sum is finite iff every entry is (overflow of huge finite entries
-  // is reported as non-finite, the safe side)
-  return std::isfinite(m.sum());
-}
 // Bounds [lb, ub] of one vector: NaN, lb > ub, lb = +inf or ub = -inf. One branch-free pass
 // (what a per-tick check can afford; NaN fails both comparisons, hence the explicit test).
 ProblemCheck checkBounds(const Eigen::VectorXd& lb, const Eigen::VectorXd& ub) {
@@ -145,14 +140,15 @@ ProblemCheck OcpProblem::checkSizes() const {
     const int nc = model_->numEqualities(k), ng = model_->numInequalities(k);
     if (nc < 0 || nc > nc_max_[k] || ng < 0 || ng > ng_max_[k]) return ProblemCheck::WrongSize;
   }
-  if (!finite(x0)) return ProblemCheck::NonFinite;
+  if (!allFiniteEntries(x0)) return ProblemCheck::NonFinite;
   return ProblemCheck::Ok;
 }
 
 ProblemCheck OcpProblem::checkStage(int k, char* diagonal_cost) const {
   const StageCost& c = cost[k];
-  if (!finite(c.Q) || !finite(c.R) || !finite(c.M) || !finite(c.x_ref) || !finite(c.u_ref) ||
-      !finite(c.q) || !finite(c.r))
+  if (!allFiniteEntries(c.Q) || !allFiniteEntries(c.R) || !allFiniteEntries(c.M) ||
+      !allFiniteEntries(c.x_ref) || !allFiniteEntries(c.u_ref) || !allFiniteEntries(c.q) ||
+      !allFiniteEntries(c.r))
     return ProblemCheck::NonFinite;
   if (diagonal_cost)
     *diagonal_cost = zeroOffDiagonal(c.R) && zeroOffDiagonal(c.Q) && zeroOffDiagonal(c.M, false);

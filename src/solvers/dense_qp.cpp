@@ -4,16 +4,13 @@
 #include <cmath>
 #include <limits>
 
+#include "common/finite_block.hpp"
+
 namespace pedi {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// One vectorised pass: x * 0 is 0 for finite x and NaN for +-inf and NaN.
-template <typename T>
-bool allFinite(const T& m) {
-  return m.size() == 0 || (m.array() * 0.0).sum() == 0.0;
-}
 bool noNan(const Eigen::VectorXd& v) { return !v.hasNaN(); }
 }  // namespace
 
@@ -88,8 +85,8 @@ bool DenseQpSolver::validate(const DenseQpData& d) const {
       d.l.size() != n_ineq_ || d.u.size() != n_ineq_ || d.lb.size() != n_ || d.ub.size() != n_) {
     return false;
   }
-  if (!allFinite(d.H) || !allFinite(d.g) || !allFinite(d.A_eq) || !allFinite(d.b_eq) ||
-      !allFinite(d.C)) {
+  if (!allFiniteEntries(d.H) || !allFiniteEntries(d.g) || !allFiniteEntries(d.A_eq) ||
+      !allFiniteEntries(d.b_eq) || !allFiniteEntries(d.C)) {
     return false;
   }
   if (!noNan(d.l) || !noNan(d.u) || !noNan(d.lb) || !noNan(d.ub)) return false;
@@ -258,7 +255,7 @@ const DenseQpResult& DenseQpSolver::solve(const DenseQpData& d) {
   }
   J_.setIdentity();
   llt_.matrixU().solveInPlace(J_);  // J = L^-T
-  if (!allFinite(J_)) {
+  if (!allFiniteEntries(J_)) {
     finish(d, QpStatus::NumericalFailure);
     return result_;
   }

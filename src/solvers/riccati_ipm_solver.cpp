@@ -12,6 +12,7 @@
 #include <limits>
 #include <utility>
 
+#include "common/finite_block.hpp"
 #include "common/target_clones.hpp"
 #include "helper_thread.hpp"
 
@@ -641,8 +642,8 @@ struct RiccatiIpmSolver::Impl {
     e.cost = 0.5 * w.dwr.dot(hd);
     if (jac) e.gradf += w.lin;
     e.cost += w.lin.head(w.nu).dot(v.u) + w.lin.tail(nx).dot(v.x);
-    // (a sum is non-finite iff an entry is, barring overflow, which errs on the safe side)
-    if (jac && !std::isfinite(e.BA.sum() + e.C.topRows(w.nc).sum() + e.G.topRows(w.ng).sum()))
+    if (jac && !(allFiniteTopRows(e.BA, e.BA.rows()) && allFiniteTopRows(e.C, w.nc) &&
+                 allFiniteTopRows(e.G, w.ng)))
       return false;
     return true;
   }

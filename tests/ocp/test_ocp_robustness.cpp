@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 #include <utility>
 
 #include "ocp/ocp_test_problems.hpp"
@@ -218,7 +219,58 @@ OcpProblem wheeledProblemOn(std::shared_ptr<StageModel> model, int N) {
   p.x0 = base.x0;
   return p;
 }
+// A non-finite entry in one Jacobian (the function values stay finite) at one stage: of the
+// dynamics (where = 0), of the equalities (1) or of the inequalities (2).
+class PoisonedJacobian : public ConcurrentWheeled {
+ public:
+  PoisonedJacobian(int N, int where, double value)
+      : ConcurrentWheeled(N), where_(where), value_(value) {}
+  static constexpr int kStage = 7;
+  bool dynamics(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef xn, MatRef A, MatRef B,
+                bool jac) override {
+    const bool ok = ConcurrentWheeled::dynamics(k, x, u, xn, A, B, jac);
+    if (jac && k == kStage && where_ == 0) A(1, 2) = value_;
+    return ok;
+  }
+  bool equalities(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef c, MatRef Cx, MatRef Cu,
+                  bool jac) override {
+    const bool ok = ConcurrentWheeled::equalities(k, x, u, c, Cx, Cu, jac);
+    if (jac && k == kStage && where_ == 1 && Cu.rows() > 0) Cu(Cu.rows() - 1, 0) = value_;
+    return ok;
+  }
+  bool inequalities(int k, const ConstVecRef& x, const ConstVecRef& u, VecRef g, MatRef Gx,
+                    MatRef Gu, bool jac) override {
+    const bool ok = ConcurrentWheeled::inequalities(k, x, u, g, Gx, Gu, jac);
+    if (jac && k == kStage && where_ == 2 && Gx.rows() > 0) Gx(Gx.rows() - 1, 1) = value_;
+    return ok;
+  }
+
+ private:
+  int where_;
+  double value_;
+};
 }  // namespace
+
+// A NaN or an infinity in a Jacobian is a NumericalFailure status with a finite solution, on one
+// thread and on two, in a full solve and in a real-time iteration.
+TEST(OcpInvalidInput, NonFiniteJacobianGivesStatus) {
+  const int N = 20;
+  for (int where = 0; where < 3; ++where)
+    for (double value : {kNan, std::numeric_limits<double>::infinity()})
+      for (int threads : {1, 2}) {
+        OcpProblem p = wheeledProblemOn(std::make_shared<PoisonedJacobian>(N, where, value), N);
+        ASSERT_GT(p.model().numEqualities(PoisonedJacobian::kStage), 0);
+        ASSERT_GT(p.model().numInequalities(PoisonedJacobian::kStage), 0);
+        RiccatiIpmOptions o;
+        o.num_threads = threads;
+        RiccatiIpmSolver s(p, o);
+        const std::string what = "where " + std::to_string(where) + " value " +
+                                 std::to_string(value) + " threads " + std::to_string(threads);
+        EXPECT_EQ(s.solve(), SolverStatus::NumericalFailure) << what;
+        for (const auto& x : s.solution().x) EXPECT_TRUE(x.allFinite()) << what;
+        EXPECT_EQ(s.prepare(), SolverStatus::NumericalFailure) << what;
+      }
+}
 
 // check() and its parts (checkSizes(), checkStage(k)) agree on every kind of bad data, and the
 // two-thread solver, which uses the parts, rejects what the one-thread solver rejects.

@@ -111,7 +111,8 @@ class StageModel {
   }
 
   /// Optional structural sparsity of A and B (true = may be nonzero); the default is dense.
-  /// Only the sparse (Ipopt) back end uses it. Must not depend on the evaluation point.
+  /// The Ipopt back end's Jacobian and the Riccati solver's sparse products with [B A] use it
+  /// (RiccatiIpmOptions::sparse_dynamics_density). Must not depend on the evaluation point.
   virtual void dynamicsSparsity(int k, Eigen::Ref<BoolMatrix> A, Eigen::Ref<BoolMatrix> B) const {
     (void)k;
     A.setConstant(true);
