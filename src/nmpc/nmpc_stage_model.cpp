@@ -121,6 +121,12 @@ NmpcStageModel::NmpcStageModel(const TrbParams& params, const NmpcConfig& config
     fillPattern(kinPx_, g::trb_contact_kinematics_x_nnz, g::trb_contact_kinematics_x_rows,
                 g::trb_contact_kinematics_x_cols);
   }
+  for (int o = 0; o < 6; ++o) {
+    for (int c = 0; c < nx_; ++c)
+      if (flPx_(o, c)) flColsX_[o].push_back(c);
+    for (int c = 0; c < nu_; ++c)
+      if (flPu_(o, c)) flColsU_[o].push_back(c);
+  }
   setSchedule(ContactSchedule(N_));
 }
 
@@ -380,13 +386,19 @@ bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::C
   const int sdot = velOff_ + kObjIdx;
   const bool has_u = k < N_;
   double on[2] = {p[g::kPOnObject0], p[g::kPOnObject1]};
+  if (jac) {  // by columns (contiguous); the rows below write their non-zeros only
+    Gx.setZero();
+    if (has_u) Gu.setZero();
+  }
+  // G(r, :) += a * (row o of contact_force_local's Jacobian), over its possible non-zeros
+  auto addForceRow = [&](int r, int o, double a) {
+    for (int c : flColsX_[o]) Gx(r, c) += a * sc.fl_x(o, c);
+    if (has_u)
+      for (int c : flColsU_[o]) Gu(r, c) += a * sc.fl_u(o, c);
+  };
   for (int r = 0; r < n; ++r) {
     const RowSpec& s = inRow_[k][r];
     const int i = s.wheel;
-    if (jac) {
-      Gx.row(r).setZero();
-      if (has_u) Gu.row(r).setZero();
-    }
     switch (s.kind) {
       case Row::FrictionFace: {
         const int t = s.comp < 2 ? 0 : 1;                  // tangential axis x or y
@@ -394,17 +406,14 @@ bool NmpcStageModel::inequalities(int k, const ocp::ConstVecRef& x, const ocp::C
         const int rt = 3 * i + t, rz = 3 * i + 2;
         gv[r] = sg * sc.fl[rt] - s.value * sc.fl[rz];
         if (jac) {
-          Gx.row(r) = sg * sc.fl_x.row(rt) - s.value * sc.fl_x.row(rz);
-          Gu.row(r) = sg * sc.fl_u.row(rt) - s.value * sc.fl_u.row(rz);
+          addForceRow(r, rt, sg);
+          addForceRow(r, rz, -s.value);
         }
         break;
       }
       case Row::NormalMax:
         gv[r] = sc.fl[3 * i + 2] - s.value;
-        if (jac) {
-          Gx.row(r) = sc.fl_x.row(3 * i + 2);
-          Gu.row(r) = sc.fl_u.row(3 * i + 2);
-        }
+        if (jac) addForceRow(r, 3 * i + 2, 1.0);
         break;
       case Row::Clearance:
         gv[r] = s.value - sc.kin[kKinBlock * i + kKinPc + 2];

@@ -1,4 +1,5 @@
-// The NMPC stage model's exact constraint curvature (StageModel::constraintHessian) against a
+// The NMPC stage model's Jacobians against central differences of its values, and its exact
+// constraint curvature (StageModel::constraintHessian) against a
 // central finite difference of the Lagrangian gradient assembled from its own Jacobians, on
 // every row kind the instances produce (rolling, swing, touchdown, clearance, friction
 // faces, TRBO stick/slip), and its declared sparsity pattern covers every non-zero.
@@ -125,7 +126,96 @@ void checkInstance(Instance inst) {
   std::printf("%s: %d stage points, worst relative error %.2e\n", name(inst), checked, worst);
 }
 
+// The model's Jacobians of the dynamics, equalities and inequalities against central
+// differences of its values, written over buffers filled with garbage (the model must write
+// every entry), inside its declared constraint sparsity.
+void checkJacobians(Instance inst) {
+  NmpcConfig c = baseConfig(inst);
+  Nmpc nmpc(TrbParams::tron1(), c);
+  InstanceSetup s;
+  fill(inst, nmpc, s);
+  const NmpcSolution& sol = nmpc.solve(s.x0, s.ref, s.schedule);  // loads the schedule
+  ocp::StageModel& m = nmpc.problem().model();
+  const int N = nmpc.horizon(), nx = m.nx();
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  double worst = 0.0;
+  for (int k = 0; k <= N; ++k) {
+    const int nu = k < N ? m.nu() : 0, nv = nx + nu;
+    const int nc = m.numEqualities(k), ng = m.numInequalities(k), nf = k < N ? nx : 0;
+    // rows: [F; c; g] stacked, columns [x; u]
+    auto values = [&](const Eigen::VectorXd& x, const Eigen::VectorXd& u, Eigen::MatrixXd* J) {
+      Eigen::VectorXd out(nf + nc + ng);
+      Eigen::MatrixXd A = Eigen::MatrixXd::Constant(nx, nx, 7.0),
+                      B = Eigen::MatrixXd::Constant(nx, nu, 7.0);
+      Eigen::MatrixXd Cx = Eigen::MatrixXd::Constant(nc, nx, 7.0),
+                      Cu = Eigen::MatrixXd::Constant(nc, nu, 7.0);
+      Eigen::MatrixXd Gx = Eigen::MatrixXd::Constant(ng, nx, 7.0),
+                      Gu = Eigen::MatrixXd::Constant(ng, nu, 7.0);
+      Eigen::VectorXd f(nx), cv(nc), gv(ng);
+      const bool jac = J != nullptr;
+      if (k < N) {
+        EXPECT_TRUE(m.dynamics(k, x, u, f, A, B, jac));
+      }
+      if (nc > 0) {
+        EXPECT_TRUE(m.equalities(k, x, u, cv, Cx, Cu, jac));
+      }
+      if (ng > 0) {
+        EXPECT_TRUE(m.inequalities(k, x, u, gv, Gx, Gu, jac));
+      }
+      out << f.head(nf), cv, gv;
+      if (jac) {
+        J->resize(nf + nc + ng, nv);
+        if (nf > 0)
+          *J << A, B, Cx, Cu, Gx, Gu;
+        else
+          *J << Cx, Cu, Gx, Gu;
+      }
+      return out;
+    };
+    for (int trial = 0; trial < 3; ++trial) {
+      Eigen::VectorXd x = sol.x[k], u = k < N ? sol.u[k] : Eigen::VectorXd(0);
+      for (int i = 0; i < nx; ++i) x[i] += 0.05 * U(rng);
+      for (int i = 0; i < nu; ++i) u[i] += 5.0 * U(rng);
+      Eigen::MatrixXd J, Jfd(nf + nc + ng, nv);
+      values(x, u, &J);
+      for (int j = 0; j < nv; ++j) {
+        Eigen::VectorXd xp = x, xm = x, up = u, um = u;
+        double& vp = j < nx ? xp[j] : up[j - nx];
+        double& vm = j < nx ? xm[j] : um[j - nx];
+        const double h = 1e-6 * std::max(1.0, std::abs(vp));
+        vp += h;
+        vm -= h;
+        Jfd.col(j) = (values(xp, up, nullptr) - values(xm, um, nullptr)) / (2.0 * h);
+      }
+      const double err =
+          (J - Jfd).lpNorm<Eigen::Infinity>() / std::max(1.0, Jfd.lpNorm<Eigen::Infinity>());
+      worst = std::max(worst, err);
+      EXPECT_LE(err, 1e-6) << name(inst) << " stage " << k;
+      ocp::BoolMatrix Pcx(nc, nx), Pcu(nc, nu), Pgx(ng, nx), Pgu(ng, nu);
+      m.constraintSparsity(k, Pcx, Pcu, Pgx, Pgu);
+      for (int j = 0; j < nv; ++j) {
+        for (int i = 0; i < nc; ++i)
+          if (!(j < nx ? Pcx(i, j) : Pcu(i, j - nx))) {
+            EXPECT_EQ(J(nf + i, j), 0.0) << "c " << i << "," << j << " stage " << k;
+          }
+        for (int i = 0; i < ng; ++i)
+          if (!(j < nx ? Pgx(i, j) : Pgu(i, j - nx))) {
+            EXPECT_EQ(J(nf + nc + i, j), 0.0) << "g " << i << "," << j << " stage " << k;
+          }
+      }
+    }
+  }
+  std::printf("%s: Jacobians, worst relative error %.2e\n", name(inst), worst);
+}
+
 }  // namespace
+
+TEST(NmpcJacobian, StanceForwardMatchesFiniteDifferences) {
+  checkJacobians(Instance::StanceForward);
+}
+TEST(NmpcJacobian, LateralStepMatchesFiniteDifferences) { checkJacobians(Instance::LateralStep); }
+TEST(NmpcJacobian, TrboPushMatchesFiniteDifferences) { checkJacobians(Instance::TrboPush); }
 
 TEST(NmpcHessian, StanceForwardMatchesFiniteDifferences) { checkInstance(Instance::StanceForward); }
 TEST(NmpcHessian, LateralStepMatchesFiniteDifferences) { checkInstance(Instance::LateralStep); }

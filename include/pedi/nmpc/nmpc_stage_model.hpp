@@ -114,6 +114,9 @@ class NmpcStageModel final : public ocp::StageModel {
   Scratch& scratch() { return scratch_[std::min(ocp::currentStageWorker(), kMaxWorkers - 1)]; }
   // structural patterns of the generated functions
   Pattern qddPx_, qddPu_, accPx_, accPu_, flPx_, flPu_, kinPx_;
+  // the columns of each contact_force_local output's Jacobian row that can be non-zero: the
+  // friction-pyramid rows are assembled over these (strided writes into the column-major G)
+  std::array<std::vector<int>, 6> flColsX_, flColsU_;
   /// Where a generated weighted Hessian's lower-triangle non-zeros go in the blocks Hxx, Hxu,
   /// Huu (z = [x; u]), split once at construction so that adding them is branch-free: entries
   /// on a diagonal, below it (added at (r, c) and mirrored to (c, r)), and of the x-u block.
