@@ -2,7 +2,8 @@
 // solves and its real-time iteration (prepare + feedback), Ipopt warm on the same instances in
 // the same run, and a horizon sweep. Run pinned:
 //   taskset -c 1 ./bench_nmpc --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
-// After the Google Benchmark table a summary prints the medians and the Ipopt ratios.
+// After the Google Benchmark table a summary prints the medians, the Ipopt ratios and the issue's
+// targets (met / MISSED) next to the paper's NMPC rate.
 //
 // Warm protocol (a perfect-model closed loop with a push): from the instance's cold solution
 // (untimed), 8 MPC steps are timed, each with x0 = x_1 of the previous plan plus +0.01 m/s of
@@ -284,6 +285,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                   paired_[k + "ratio"], paired_[k + "riccati_2t_after_ipopt_p50_ms"],
                   paired_[k + "ratio_after_ipopt"]);
     }
+    targets(p50);
     std::printf("\nMean real time (Google Benchmark's, median over repetitions)\n");
     table(real_);
     std::printf(
@@ -293,6 +295,30 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   }
 
  private:
+  // The issue's targets (N = 25, two threads, median call) and the paper's rate, next to this
+  // run's figures. On a VM whose speed drifts the absolute rows move with the machine; the
+  // paired ratio does not.
+  void targets(const std::map<std::string, double>& p50) {
+    auto get = [&](const std::string& k) {
+      auto it = p50.find(k);
+      return it == p50.end() ? 0.0 : it->second;
+    };
+    // (0: not run, e.g. under a --benchmark_filter)
+    auto verdict = [](double v, bool ok) { return v <= 0.0 ? "-" : ok ? "met" : "MISSED"; };
+    std::printf("\nTargets (issue 4; two threads, median call) and the paper's NMPC rate\n");
+    std::printf("%-16s %13s %13s %17s %22s\n", "instance", "warm<=2ms", "rti<=0.5ms", "paired>=25x",
+                "rate (paper 175 Hz)");
+    for (Instance i : kInstances) {
+      const double w2 = get(key("warm", i, "riccati_2t")), r2 = get(key("rti", i, "riccati_2t"));
+      const double ratio = paired_[key("paired", i, "ipopt_vs_riccati_2t") + "#ratio"];
+      std::printf("%-16s %6.2f %-6s %6.3f %-6s %9.1fx %-6s %13.0f Hz warm\n", name(i), w2,
+                  verdict(w2, w2 <= 2.0), r2, verdict(r2, r2 <= 0.5), ratio,
+                  verdict(ratio, ratio >= 25.0), w2 > 0.0 ? 1e3 / w2 : 0.0);
+    }
+    std::printf(
+        "paper (Sec. V-B): 175 +- 11 Hz (5.7 ms per solve), CasADi + Fatrop on an i7-13700\n");
+  }
+
   void table(const std::map<std::string, double>& m) {
     auto get = [&](const std::string& k) {
       auto it = m.find(k);
