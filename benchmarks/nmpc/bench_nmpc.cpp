@@ -1,7 +1,7 @@
 // NMPC timings on the issue's instances (issue 4, item 6): the Riccati IPM's cold and warm full
 // solves and its real-time iteration (prepare + feedback), Ipopt warm on the same instances in
 // the same run, and a horizon sweep. Run pinned:
-//   taskset -c 1 ./bench_nmpc --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+//   taskset -c 0,1 ./bench_nmpc   (the _2t and paired rows need both cores)
 // After the Google Benchmark table a summary prints the medians, the Ipopt ratios and the issue's
 // targets (met / MISSED) next to the paper's NMPC rate.
 //
