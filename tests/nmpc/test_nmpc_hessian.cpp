@@ -47,26 +47,64 @@ Eigen::VectorXd lagrangianGradient(ocp::StageModel& m, int k, int N, const Eigen
   return g;
 }
 
-void checkInstance(Instance inst) {
-  NmpcConfig c = baseConfig(inst);
-  Nmpc nmpc(TrbParams::tron1(), c);
+// An NMPC on an instance after one solve, which loads the schedule into its stage model; the
+// points checked are its solution, perturbed.
+struct SolvedInstance {
+  Nmpc nmpc;
   InstanceSetup s;
-  fill(inst, nmpc, s);
-  const NmpcSolution& sol = nmpc.solve(s.x0, s.ref, s.schedule);  // loads the schedule
-  ocp::StageModel& m = nmpc.problem().model();
+  std::mt19937 rng;
+  std::uniform_real_distribution<double> U{-1.0, 1.0};
+  SolvedInstance(Instance inst, unsigned seed)
+      : nmpc(TrbParams::tron1(), baseConfig(inst)), rng(seed) {
+    fill(inst, nmpc, s);
+    nmpc.solve(s.x0, s.ref, s.schedule);
+  }
+  ocp::StageModel& model() { return nmpc.problem().model(); }
+  // stage k's solution point, x by up to 0.05 and u by up to 5 in each entry
+  void perturbedPoint(int k, Eigen::VectorXd& x, Eigen::VectorXd& u) {
+    const NmpcSolution& sol = nmpc.solution();
+    x = sol.x[k];
+    u = k < nmpc.horizon() ? sol.u[k] : Eigen::VectorXd(0);
+    for (Eigen::Index i = 0; i < x.size(); ++i) x[i] += 0.05 * U(rng);
+    for (Eigen::Index i = 0; i < u.size(); ++i) u[i] += 5.0 * U(rng);
+  }
+};
+
+// Central differences of f(x, u) (a vector) w.r.t. [x; u], step rel_step * max(1, |entry|).
+template <class F>
+Eigen::MatrixXd centralDifferences(const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                   double rel_step, F f) {
+  const Eigen::Index nx = x.size(), nv = nx + u.size();
+  Eigen::MatrixXd D;
+  for (Eigen::Index j = 0; j < nv; ++j) {
+    Eigen::VectorXd xp = x, xm = x, up = u, um = u;
+    double& vp = j < nx ? xp[j] : up[j - nx];
+    double& vm = j < nx ? xm[j] : um[j - nx];
+    const double h = rel_step * std::max(1.0, std::abs(vp));
+    vp += h;
+    vm -= h;
+    const Eigen::VectorXd col = (f(xp, up) - f(xm, um)) / (2.0 * h);
+    if (j == 0) D.resize(col.size(), nv);
+    D.col(j) = col;
+  }
+  return D;
+}
+
+void checkInstance(Instance inst) {
+  SolvedInstance si(inst, 7);
+  ocp::StageModel& m = si.model();
   ASSERT_TRUE(m.hasConstraintHessian());
-  const int N = nmpc.horizon(), nx = m.nx();
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  const int N = si.nmpc.horizon(), nx = m.nx();
+  auto& U = si.U;
+  auto& rng = si.rng;
   double worst = 0.0;
   int checked = 0;
   for (int k = 0; k <= N; ++k) {
     const int nu = k < N ? m.nu() : 0, nv = nx + nu;
     const int nc = m.numEqualities(k), ng = m.numInequalities(k);
     for (int trial = 0; trial < 4; ++trial) {
-      Eigen::VectorXd x = sol.x[k], u = k < N ? sol.u[k] : Eigen::VectorXd(0);
-      for (int i = 0; i < nx; ++i) x[i] += 0.05 * U(rng);
-      for (int i = 0; i < nu; ++i) u[i] += 5.0 * U(rng);
+      Eigen::VectorXd x, u;
+      si.perturbedPoint(k, x, u);
       Multipliers y;
       y.lam = k < N
                   ? Eigen::VectorXd(10.0 * Eigen::VectorXd::NullaryExpr(nx, [&] { return U(rng); }))
@@ -84,18 +122,10 @@ void checkInstance(Instance inst) {
       H.bottomRightCorner(nu, nu) = Huu.array() - 1.0;
       ASSERT_TRUE(H.allFinite());
       // central differences of the gradient
-      Eigen::MatrixXd Hfd(nv, nv);
-      for (int j = 0; j < nv; ++j) {
-        Eigen::VectorXd xp = x, xm = x, up = u, um = u;
-        double& vp = j < nx ? xp[j] : up[j - nx];
-        double& vm = j < nx ? xm[j] : um[j - nx];
-        const double h = 1e-5 * std::max(1.0, std::abs(vp));
-        vp += h;
-        vm -= h;
-        Hfd.col(j) =
-            (lagrangianGradient(m, k, N, xp, up, y) - lagrangianGradient(m, k, N, xm, um, y)) /
-            (2.0 * h);
-      }
+      const Eigen::MatrixXd Hfd =
+          centralDifferences(x, u, 1e-5, [&](const Eigen::VectorXd& xv, const Eigen::VectorXd& uv) {
+            return lagrangianGradient(m, k, N, xv, uv, y);
+          });
       const double scale = std::max(1.0, Hfd.lpNorm<Eigen::Infinity>());
       const double err = (H - Hfd).lpNorm<Eigen::Infinity>() / scale;
       worst = std::max(worst, err);
@@ -130,15 +160,9 @@ void checkInstance(Instance inst) {
 // differences of its values, written over buffers filled with garbage (the model must write
 // every entry), inside its declared constraint sparsity.
 void checkJacobians(Instance inst) {
-  NmpcConfig c = baseConfig(inst);
-  Nmpc nmpc(TrbParams::tron1(), c);
-  InstanceSetup s;
-  fill(inst, nmpc, s);
-  const NmpcSolution& sol = nmpc.solve(s.x0, s.ref, s.schedule);  // loads the schedule
-  ocp::StageModel& m = nmpc.problem().model();
-  const int N = nmpc.horizon(), nx = m.nx();
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  SolvedInstance si(inst, 11);
+  ocp::StageModel& m = si.model();
+  const int N = si.nmpc.horizon(), nx = m.nx();
   double worst = 0.0;
   for (int k = 0; k <= N; ++k) {
     const int nu = k < N ? m.nu() : 0, nv = nx + nu;
@@ -174,20 +198,14 @@ void checkJacobians(Instance inst) {
       return out;
     };
     for (int trial = 0; trial < 3; ++trial) {
-      Eigen::VectorXd x = sol.x[k], u = k < N ? sol.u[k] : Eigen::VectorXd(0);
-      for (int i = 0; i < nx; ++i) x[i] += 0.05 * U(rng);
-      for (int i = 0; i < nu; ++i) u[i] += 5.0 * U(rng);
-      Eigen::MatrixXd J, Jfd(nf + nc + ng, nv);
+      Eigen::VectorXd x, u;
+      si.perturbedPoint(k, x, u);
+      Eigen::MatrixXd J;
       values(x, u, &J);
-      for (int j = 0; j < nv; ++j) {
-        Eigen::VectorXd xp = x, xm = x, up = u, um = u;
-        double& vp = j < nx ? xp[j] : up[j - nx];
-        double& vm = j < nx ? xm[j] : um[j - nx];
-        const double h = 1e-6 * std::max(1.0, std::abs(vp));
-        vp += h;
-        vm -= h;
-        Jfd.col(j) = (values(xp, up, nullptr) - values(xm, um, nullptr)) / (2.0 * h);
-      }
+      const Eigen::MatrixXd Jfd =
+          centralDifferences(x, u, 1e-6, [&](const Eigen::VectorXd& xv, const Eigen::VectorXd& uv) {
+            return values(xv, uv, nullptr);
+          });
       const double err =
           (J - Jfd).lpNorm<Eigen::Infinity>() / std::max(1.0, Jfd.lpNorm<Eigen::Infinity>());
       worst = std::max(worst, err);
