@@ -536,8 +536,21 @@ struct RiccatiIpmSolver::Impl {
     multiAxpyFrom(nx, nx, v.data(), wk[k].pn_cols.data(), wk[k + 1].p.data(), out.data());
   }
 
-  // y += [B A]' v (nv), over BA's structural non-zeros when sparse (`val`: e's non-zeros
-  // already gathered, as condenseStage() leaves them in w.ba_val for the factorisation's e).
+  // Calls f(value) with value(t) = the t-th structural non-zero of e's BA: read from `val` (e's
+  // non-zeros already gathered, as condenseStage() leaves them in w.ba_val for the
+  // factorisation's e) or, without it, from e.BA.
+  template <class F>
+  static void withBaValues(const Work& w, const Eval& e, const double* val, F f) {
+    if (val) {
+      f([val](int t) { return val[t]; });
+    } else {
+      const int* lin = w.ba_lin.data();
+      const double* ba = e.BA.data();
+      f([lin, ba](int t) { return ba[lin[t]]; });
+    }
+  }
+
+  // y += [B A]' v (nv), over BA's structural non-zeros when sparse (`val`: withBaValues()).
   void addBAtransposeTimes(const Work& w, const Eval& e, const VectorXd& v, VectorXd& y,
                            const double* val = nullptr) const {
     if (!w.sparse_ba) {
@@ -557,13 +570,7 @@ struct RiccatiIpmSolver::Impl {
         y[j] += acc0 + acc1;
       }
     };
-    if (val) {
-      columnDots([val](int t) { return val[t]; });
-    } else {
-      const int* lin = w.ba_lin.data();
-      const double* ba = e.BA.data();
-      columnDots([lin, ba](int t) { return ba[lin[t]]; });
-    }
+    withBaValues(w, e, val, columnDots);
   }
   // y += B du + A dx (nx), the same way.
   void addBATimes(const Work& w, const Eval& e, const VectorXd& du, const VectorXd& dx, VectorXd& y,
@@ -581,13 +588,7 @@ struct RiccatiIpmSolver::Impl {
         for (int t = cp[j]; t < cp[j + 1]; ++t) y[ri[t]] += value(t) * s;
       }
     };
-    if (val) {
-      columnAxpys([val](int t) { return val[t]; });
-    } else {
-      const int* lin = w.ba_lin.data();
-      const double* ba = e.BA.data();
-      columnAxpys([lin, ba](int t) { return ba[lin[t]]; });
-    }
+    withBaValues(w, e, val, columnAxpys);
   }
 
   // Evaluates all functions at v into e (with Jacobians and cost gradient if jac).
