@@ -1474,7 +1474,7 @@ struct RiccatiIpmSolver::Impl {
     const int nnz = w.growptr[w.ng];
     for (int t = 0; t < nnz; ++t) ds[w.gcr[t]] -= w.gcv[t] * dw[w.gcc[t]];
     for (int j = 0; j < w.nb; ++j) ds[w.ng + j] = -w.bsgn[j] * dw[w.bidx[j]] - rg[w.ng + j];
-    // (two branch-free loops, which vectorise: the divisions are most of this)
+    // (two branch-free loops, which vectorise: the divisions set their cost)
     const double *s = v.s.data(), *z = v.z.data(), *sig = w.sig.data();
     double* dz = w.dz.data();
     if (chord_step) {
