@@ -238,9 +238,10 @@ struct RiccatiIpmSolver::Impl {
     // the same non-zeros in column order (row gcr[t], column gcc[t], value gcv[t]): a flat loop
     // over them computes G v without the short per-row loops and with no two consecutive
     // updates of one row
-    std::vector<int> gcr, gcc, gcstart;
+    std::vector<int> gcr, gcc;
     std::vector<double> gcv;
-    std::vector<double> mcoef;        // multiAxpy coefficients (scratch)
+    std::vector<int> gcstart;   // the counting sort's column starts (scratch of condenseStage)
+    std::vector<double> mcoef;  // multiAxpy coefficients (scratch)
     std::vector<const double*> mptr;  // multiAxpy sources (scratch)
     bool hcost_diagonal = false;
     // structural non-zeros of [B A] (column-compressed) when sparse products pay off
@@ -847,9 +848,9 @@ struct RiccatiIpmSolver::Impl {
     // H += G' Sigma G (lower triangle; the recursion reads only that) over the non-zeros of
     // each row: constraint rows touch a few variables (friction faces ~12 of 42), so this is
     // ~10x fewer multiply-adds than the dense rank update.
-    // The rows' non-zeros are kept (growptr, gcol, gval) for the products with G of this
-    // factorisation (h here, the chord right-hand side, the slack step): read from the rows of
-    // the column-major G, they cost a strided pass each.
+    // The rows' non-zeros are kept (growptr, gcol, gval) for the other products with G of this
+    // factorisation (h here, the chord right-hand side; read from the rows of the column-major
+    // G, each costs a strided pass), and in column order (gcr, gcc, gcv) for the slack step.
     int nnz = 0;
     for (int i = 0; i < w.ng; ++i) {
       w.growptr[i] = nnz;
