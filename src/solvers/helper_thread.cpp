@@ -27,10 +27,11 @@ HelperThread::~HelperThread() {
   th_.join();
 }
 
-void HelperThread::publish(int n, void (*fn)(void*, int), void* ctx) {
+void HelperThread::publish(int n, void (*fn)(void*, int), void* ctx, bool helper_from_back) {
   // the previous job is finished (finish() returned), so nobody reads fn_/ctx_ now
   fn_ = fn;
   ctx_ = ctx;
+  helper_from_back_.store(helper_from_back, std::memory_order_relaxed);
   n_ = n;
   done_.store(0, std::memory_order_relaxed);
   gen_ = (gen_ + 1) & ((std::uint64_t{1} << (64 - 2 * kBits)) - 1);
@@ -43,21 +44,24 @@ void HelperThread::publish(int n, void (*fn)(void*, int), void* ctx) {
   }
 }
 
-int HelperThread::claim(std::uint64_t gen, int only) {
+int HelperThread::claim(std::uint64_t gen, int only, bool from_back) {
   std::uint64_t s = state_.load(std::memory_order_acquire);
   for (;;) {
     if ((s >> (2 * kBits)) != gen) return -1;
-    const int n = static_cast<int>((s >> kBits) & kMask);
-    const int next = static_cast<int>(s & kMask);
-    if (next >= n || (only >= 0 && next != only)) return -1;
-    if (state_.compare_exchange_weak(s, s + 1, std::memory_order_acq_rel)) return next;
+    const int end = static_cast<int>((s >> kBits) & kMask);
+    const int first = static_cast<int>(s & kMask);
+    if (first >= end) return -1;
+    const int item = from_back ? end - 1 : first;
+    if (only >= 0 && item != only) return -1;
+    const std::uint64_t next = from_back ? s - (std::uint64_t{1} << kBits) : s + 1;
+    if (state_.compare_exchange_weak(s, next, std::memory_order_acq_rel)) return item;
   }
 }
 
 bool HelperThread::claimIf(int i) { return claim(gen_, i) == i; }
 
-void HelperThread::runClaimed(std::uint64_t gen) {
-  for (int i; (i = claim(gen)) >= 0;) {
+void HelperThread::runClaimed(std::uint64_t gen, bool from_back) {
+  for (int i; (i = claim(gen, -1, from_back)) >= 0;) {
     fn_(ctx_, i);
     complete();
   }
@@ -89,7 +93,7 @@ void HelperThread::loop(int worker_index) {
     if (stop_.load()) return;
     seen = gen;
     // fn_/ctx_ belong to generation `gen` while one of its items is claimed and not completed
-    runClaimed(gen);
+    runClaimed(gen, helper_from_back_.load(std::memory_order_relaxed));
   }
 }
 

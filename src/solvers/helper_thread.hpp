@@ -1,9 +1,11 @@
 #pragma once
 // One persistent helper thread that shares a list of independent items (the stages of an
 // evaluation or of the look-ahead condensation) with the calling thread. Items are claimed one at
-// a time, in ascending order, by whichever thread gets there first, so a helper that is asleep,
-// slow to wake (a halted virtual CPU) or descheduled never holds the caller up: the caller simply
-// does more of the items itself, and waits only for items the helper is already working on.
+// a time by whichever thread gets there first: in a look-ahead job (begin()) both threads take
+// them in ascending order, in forEach() the caller from the front and the helper from the back.
+// So a helper that is asleep, slow to wake (a halted virtual CPU) or descheduled never holds the
+// caller up: the caller simply does more of the items itself, and waits only for items the helper
+// is already working on.
 // Started once, at construction; nothing here allocates or throws after that. Internal to the
 // solvers.
 #include <atomic>
@@ -58,8 +60,7 @@ class HelperThread {
   /// finish().
   template <class F>
   void begin(int n, F& f) {
-    publish(
-        n, +[](void* c, int i) { (*static_cast<F*>(c))(i); }, &f);
+    publishJob(n, f, false);
   }
   /// Claims item i if it is the next unclaimed one.
   bool claimIf(int i);
@@ -69,27 +70,40 @@ class HelperThread {
   void finish();
   /// Wakes a sleeping helper (an empty job) so that it is polling when the next job comes;
   /// returns at once.
-  void wake() { publish(0, nullptr, nullptr); }
-  /// All items through the caller and the helper; returns when all are done.
+  void wake() { publish(0, nullptr, nullptr, false); }
+  /// All items through the caller and the helper; returns when all are done. The caller takes
+  /// items from the front, the helper from the back: a stage then tends to stay on the same
+  /// core from one forEach to the next (its data in that core's cache), and neither thread ever
+  /// waits for an item the other has not started.
   template <class F>
   void forEach(int n, F& f) {
-    begin(n, f);
+    publishJob(n, f, true);
     finish();
   }
 
  private:
-  // state_ = generation (24 bits) | item count (20 bits) | next unclaimed item (20 bits)
+  // state_ = generation (24 bits) | end of the unclaimed items (20 bits) | first unclaimed
+  // item (20 bits): the unclaimed items are [first, end)
   static constexpr int kBits = 20;
   static constexpr std::uint64_t kMask = (std::uint64_t{1} << kBits) - 1;
-  void publish(int n, void (*fn)(void*, int), void* ctx);
-  int claim(std::uint64_t gen, int only = -1);
-  void runClaimed(std::uint64_t gen);  // claims and runs items of `gen` until none is left
+  void publish(int n, void (*fn)(void*, int), void* ctx, bool helper_from_back);
+  template <class F>
+  void publishJob(int n, F& f, bool helper_from_back) {
+    publish(
+        n, +[](void* c, int i) { (*static_cast<F*>(c))(i); }, &f, helper_from_back);
+  }
+  int claim(std::uint64_t gen, int only = -1, bool from_back = false);
+  // claims and runs items of `gen` (from the back or the front) until none is left
+  void runClaimed(std::uint64_t gen, bool from_back = false);
   void loop(int worker_index);
 
   std::atomic<std::uint64_t> state_{0};
   std::atomic<int> done_{0};
   void (*fn_)(void*, int) = nullptr;
   void* ctx_ = nullptr;
+  // which end the helper claims from; atomic because a helper that saw no item of the last job
+  // may still read it when the next job is published
+  std::atomic<bool> helper_from_back_{false};
   std::uint64_t gen_ = 0;  // the caller's current generation
   int n_ = 0;
   std::mutex m_;
