@@ -383,6 +383,7 @@ void Nmpc::applyWarmStart() {
       }
     }
     solver_->setInitialGuess(guess_);
+    if (riccati_) riccati_->shiftCurvature();
   }
   sol_.stats.warm_started = true;
 }
@@ -484,6 +485,7 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
     sol_.stats.hessian_time_s = st.hessian_time_s;
     sol_.stats.newton_time_s = st.newton_time_s;
     sol_.stats.chord_steps = st.chord_steps;
+    sol_.stats.curvature_evaluations = st.curvature_evaluations;
   }
   sol_.stats.solve_time_s = since(t0);
   return sol_;

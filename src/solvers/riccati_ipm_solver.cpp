@@ -203,16 +203,18 @@ struct RiccatiIpmSolver::Impl {
     VectorXd dwr;    // scratch nv
     VectorXd ctmp;   // scratch nv
     // Newton system
-    MatrixXd H;              // condensed Hessian (nv x nv)
-    VectorXd h;              // condensed gradient
-    VectorXd b;              // dynamics defect
-    VectorXd sig, coef, rg;  // per inequality row
-    VectorXd sfact;          // per inequality row: the slack at the factorisation (chord steps)
-    VectorXd tx;             // nx scratch
-    VectorXd hg;             // gradient of the stage problem
-    RowMatrix E;             // constraint rows m_max x (nv+1) (row operations: row-major)
-    RowMatrix L;             // row operations m_max x m_max
-    std::vector<int> perm;   // permuted u position -> original u index
+    MatrixXd H;               // condensed Hessian (nv x nv)
+    MatrixXd Hcurv;           // the constraint curvature of the last exact condensation (lower)
+    bool curv_valid = false;  // Hcurv belongs to this stage (shiftCurvature() moves it along)
+    VectorXd h;               // condensed gradient
+    VectorXd b;               // dynamics defect
+    VectorXd sig, coef, rg;   // per inequality row
+    VectorXd sfact;           // per inequality row: the slack at the factorisation (chord steps)
+    VectorXd tx;              // nx scratch
+    VectorXd hg;              // gradient of the stage problem
+    RowMatrix E;              // constraint rows m_max x (nv+1) (row operations: row-major)
+    RowMatrix L;              // row operations m_max x m_max
+    std::vector<int> perm;    // permuted u position -> original u index
     int rho = 0, m = 0, mk = 0, m_next = 0;
     double inconsistency = 0.0;
     std::vector<int> pidx;  // permuted position -> original index in [u; x; 1]
@@ -282,6 +284,8 @@ struct RiccatiIpmSolver::Impl {
   SolverStats st;
   SolverStatus status = SolverStatus::InvalidInput;
   bool have_guess = false;
+  bool curv_shifted = false;              // shiftCurvature() since the last solve / guess
+  bool curv_reuse_active = false;         // this condensation reuses the shifted curvature
   std::vector<char> cost_diagonal;        // per stage, from checkAndSetup()
   std::vector<ProblemCheck> stage_check;  // per stage, checkAndSetup() with a helper
   bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
@@ -291,6 +295,7 @@ struct RiccatiIpmSolver::Impl {
   double mu = 0.1;
   double delta_w_last = 0.0;
   int nreg = 0;
+  std::atomic<int> curvature_evaluations{0};  // this call's (both threads)
   // filter
   std::vector<std::pair<double, double>> filter;
   int nfilter = 0;
@@ -371,6 +376,7 @@ struct RiccatiIpmSolver::Impl {
       w.dwr = VectorXd::Zero(w.nv);
       w.ctmp = VectorXd::Zero(w.nv);
       w.H = MatrixXd::Zero(w.nv, w.nv);
+      w.Hcurv = MatrixXd::Zero(w.nv, w.nv);
       w.h = VectorXd::Zero(w.nv);
       w.b = VectorXd::Zero(nx);
       w.sig = VectorXd::Zero(w.ni_max);
@@ -827,14 +833,39 @@ struct RiccatiIpmSolver::Impl {
     }
     if (exact) {
       // H is [u; x] ordered; the recursion reads its lower triangle only
-      const auto th = Clock::now();
-      const bool ok =
-          model.constraintHessian(k, v.x, v.u, k < N ? cur[k + 1].lam : empty_u, v.mu.head(w.nc),
-                                  v.z.head(w.ng), w.H.bottomRightCorner(nx, nx),
-                                  w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu));
-      hess_s += seconds(th, Clock::now());
-      if (!ok) return false;
-      if (!std::isfinite(w.H.sum())) return false;  // (Eigen's allFinite() is a scalar loop)
+      const int nv = w.nv;
+      if (curv_reuse_active && k < N - 1 && w.curv_valid) {
+        for (int j = 0; j < nv; ++j) {  // H += the shifted curvature (shiftCurvature())
+          const double* src = &w.Hcurv(j, j);
+          double* dst = &w.H(j, j);
+          for (int i = 0; i < nv - j; ++i) dst[i] += src[i];
+        }
+      } else {
+        const auto th = Clock::now();
+        curvature_evaluations.fetch_add(1, std::memory_order_relaxed);
+        w.curv_valid = false;
+        const bool ok =
+            model.constraintHessian(k, v.x, v.u, k < N ? cur[k + 1].lam : empty_u, v.mu.head(w.nc),
+                                    v.z.head(w.ng), w.H.bottomRightCorner(nx, nx),
+                                    w.H.bottomLeftCorner(nx, w.nu), w.H.topLeftCorner(w.nu, w.nu));
+        hess_s += seconds(th, Clock::now());
+        if (!ok) return false;
+        if (!std::isfinite(w.H.sum())) return false;  // (Eigen's allFinite() is a scalar loop)
+        // the curvature alone (H less the cost Hessian), kept for the next warm solve's first
+        // step
+        for (int j = 0; j < nv; ++j) std::copy_n(&w.H(j, j), nv - j, &w.Hcurv(j, j));
+        if (w.hcost_diagonal) {
+          w.Hcurv.diagonal() -= w.hdiag;
+        } else {
+          const StageCost& c = prob.cost[k];
+          w.Hcurv.topLeftCorner(w.nu, w.nu) -= c.R;
+          w.Hcurv.bottomRightCorner(nx, nx) -= c.Q;
+          w.Hcurv.bottomLeftCorner(nx, w.nu) -= c.M;
+        }
+        w.curv_valid = true;
+      }
+    } else {
+      w.curv_valid = false;
     }
     w.h = e.gradf;
     const int n = ni(k);
@@ -1590,6 +1621,7 @@ struct RiccatiIpmSolver::Impl {
   }
 
   void coldStart() {
+    curv_shifted = false;  // the stored curvature belongs to another point
     for (int k = 0; k <= N; ++k) {
       cur[k].x = prob.x0;
       if (k < N) cur[k].u = prob.cost[k].u_ref;
@@ -1683,6 +1715,7 @@ struct RiccatiIpmSolver::Impl {
     st.solve_time_s = seconds(t0, Clock::now());
     st.barrier = mu;
     st.regularisations = nreg;
+    st.curvature_evaluations = curvature_evaluations.load(std::memory_order_relaxed);
     return s;
   }
 
@@ -1717,6 +1750,7 @@ struct RiccatiIpmSolver::Impl {
     if (helper) helper->wake();  // waking takes tens of microseconds: start it now
     st = SolverStats{};
     nreg = 0;
+    curvature_evaluations.store(0, std::memory_order_relaxed);
     prepared = false;
     if (!checkAndSetup()) return invalid();
     const bool warm = have_guess;
@@ -1738,6 +1772,10 @@ struct RiccatiIpmSolver::Impl {
       }
     }
     initSlacks(warm, mu);
+    // the first Newton step of a shifted warm start reuses the last solve's curvature (a cold
+    // start, here or on the way, has cleared curv_shifted)
+    bool reuse_curv = warm && curv_shifted && opt.reuse_shifted_curvature && opt.exact_hessian;
+    curv_shifted = false;
     double avg_compl, min_compl;
     if (warm && have_duals && opt.warm_barrier_from_complementarity &&
         complementarity(avg_compl, min_compl)) {
@@ -1803,8 +1841,12 @@ struct RiccatiIpmSolver::Impl {
       if (chord_step) {
         chordSystem(mu);
         ++st.chord_steps;
-      } else if (!newtonSystem(mu, opt.exact_hessian)) {
-        return finish(SolverStatus::NumericalFailure, t0, best_err, err);
+      } else {
+        curv_reuse_active = reuse_curv;
+        reuse_curv = false;
+        const bool ok = newtonSystem(mu, opt.exact_hessian);
+        curv_reuse_active = false;
+        if (!ok) return finish(SolverStatus::NumericalFailure, t0, best_err, err);
       }
       factor_fresh = !chord_step;
       wk[0].tx = prob.x0 - cur[0].x;
@@ -1916,6 +1958,8 @@ struct RiccatiIpmSolver::Impl {
     if (helper) helper->wake();
     prepared = false;
     st = SolverStats{};
+    curv_shifted = false;  // the real-time iteration evaluates its own curvature (if any)
+    curvature_evaluations.store(0, std::memory_order_relaxed);
     if (!checkAndSetup()) return invalid();
     if (!have_guess) {
       coldStart();
@@ -1941,6 +1985,7 @@ struct RiccatiIpmSolver::Impl {
     }
     prepared = true;
     status = SolverStatus::Solved;
+    st.curvature_evaluations = curvature_evaluations.load(std::memory_order_relaxed);
     st.solve_time_s = seconds(t0, Clock::now());
     return status;
   }
@@ -1998,7 +2043,17 @@ struct RiccatiIpmSolver::Impl {
   // the same row (same equality / general inequality count; the same bound), using the sizes of
   // the last solve; the other rows, and all of stage N-1 (the terminal stage's constraints are
   // unrelated), are re-initialised as in a cold start by the next solve()/prepare().
+  // Stage k + 1's curvature becomes stage k's (k < N - 1), as shift() moves the iterate.
+  void shiftCurvature() {
+    for (int k = 0; k + 1 < N; ++k) {
+      std::swap(wk[k].Hcurv, wk[k + 1].Hcurv);
+      std::swap(wk[k].curv_valid, wk[k + 1].curv_valid);
+    }
+    wk[N - 1].curv_valid = false;
+    curv_shifted = true;
+  }
   void shift() {
+    shiftCurvature();
     for (int k = 0; k < N; ++k) {
       Vars& a = cur[k];
       const Vars& b = cur[k + 1];
@@ -2031,6 +2086,7 @@ struct RiccatiIpmSolver::Impl {
   }
 
   void setInitialGuess(const OcpSolution& g) {
+    curv_shifted = false;  // unless shiftCurvature() follows
     if (static_cast<int>(g.x.size()) != N + 1 || static_cast<int>(g.u.size()) != N) return;
     for (int k = 0; k <= N; ++k)
       if (g.x[k].size() != nx || !g.x[k].allFinite()) return;
@@ -2086,6 +2142,7 @@ void RiccatiIpmSolver::reset() {
 }
 void RiccatiIpmSolver::setInitialGuess(const OcpSolution& guess) { impl_->setInitialGuess(guess); }
 void RiccatiIpmSolver::shift() { impl_->shift(); }
+void RiccatiIpmSolver::shiftCurvature() { impl_->shiftCurvature(); }
 const OcpSolution& RiccatiIpmSolver::solution() const { return impl_->sol; }
 const SolverStats& RiccatiIpmSolver::stats() const { return impl_->st; }
 SolverStatus RiccatiIpmSolver::status() const { return impl_->status; }

@@ -56,6 +56,7 @@ struct NmpcStats {
   /// constraint curvature, Newton system (condensation, recursion, forward pass).
   double model_time_s = 0.0, hessian_time_s = 0.0, newton_time_s = 0.0;
   int chord_steps = 0;  ///< of `iterations`, those on the previous factorisation (Riccati IPM)
+  int curvature_evaluations = 0;  ///< stage evaluations of the constraint curvature (Riccati IPM)
   ocp::SolverStatus solver_status = ocp::SolverStatus::InvalidInput;
   bool warm_started = false;
 };

@@ -28,6 +28,9 @@ struct SolverStats {
   double barrier = 0.0;     ///< final barrier parameter (interior-point back ends)
   int regularisations = 0;  ///< inertia corrections done (Riccati IPM)
   int chord_steps = 0;      ///< iterations that reused the previous factorisation (Riccati IPM)
+  /// Stage evaluations of StageModel::constraintHessian (Riccati IPM; fewer than iterations x
+  /// (N+1) when a chord step or the reused curvature of a shifted warm start saved some)
+  int curvature_evaluations = 0;
   // Where solve_time_s went (Riccati IPM; as acados' time_lin / time_qp): the rest is the
   // line search's bookkeeping, residuals and setup.
   double model_time_s = 0.0;    ///< stage-model values and Jacobians (line-search trials too)

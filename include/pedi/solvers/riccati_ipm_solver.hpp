@@ -41,6 +41,9 @@ struct RiccatiIpmOptions : CommonSolverOptions {
   /// solution it contracts about as much as a Newton step; one the line search does not accept
   /// at its first trial is dropped for a full Newton step. 0 disables.
   double chord_tol_factor = 100.0;
+  /// The first Newton step after shift() / shiftCurvature() reuses the shifted curvature of the
+  /// last solve (no StageModel::constraintHessian calls at stages < N-1).
+  bool reuse_shifted_curvature = true;
   /// Products with [B A] use StageModel::dynamicsSparsity() (read once, at construction) when
   /// its density is below this; 0 disables (always dense).
   double sparse_dynamics_density = 0.5;
@@ -79,7 +82,16 @@ class RiccatiIpmSolver final : public OcpSolver {
   SolverStatus solve() override;
   void reset() override;
   void setInitialGuess(const OcpSolution& guess) override;
+  /// Also shiftCurvature().
   void shift() override;
+  /// Declares the guess set by the last setInitialGuess() to be the last solution moved one
+  /// stage forward (stage k of the guess = stage k+1 of the solution, as shift() moves it): the
+  /// first Newton step of the next solve() then uses, at stage k < N-1, the constraint curvature
+  /// that the last solve's last factorisation evaluated at stage k+1, instead of evaluating it
+  /// (options().reuse_shifted_curvature). The later steps evaluate it at their own iterate, so
+  /// the optimum does not change; the reused curvature differs from the exact one by about the
+  /// last solve's last step. Cleared by setInitialGuess(), prepare() and a cold start (reset()).
+  void shiftCurvature();
   const OcpSolution& solution() const override;
   const SolverStats& stats() const override;
   SolverStatus status() const override;
