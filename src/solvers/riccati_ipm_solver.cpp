@@ -1412,7 +1412,10 @@ struct RiccatiIpmSolver::Impl {
     // With a helper, the slack steps follow the recursion on the helper, stage by stage: their
     // data (G's non-zeros, Sigma, the residuals) come from the condensation, which the helper
     // ran for most stages, so this thread neither waits for them nor pulls them across.
+    // The dynamics multiplier lam_k (from the cost-to-go at dx_k) goes with them: the recursion
+    // below does not read it, and P_k dx_k is the largest product of a forward stage.
     auto slacks = [this, tau_apply](int k) {
+      dynamicsMultiplier(k);
       slackStep(k);
       if (tau_apply > 0.0) applySlackStep(k, tau_apply);
     };
@@ -1466,16 +1469,9 @@ struct RiccatiIpmSolver::Impl {
         wn.nuv.head(w.m_next).setZero();
       }
       stageStepped(k);
-      // state propagation and dynamics multiplier
+      // state propagation
       wn.dx = w.b;
       addBATimes(w, em[k], w.du, w.dx, wn.dx, w.ba_val.data());
-      costToGoGradient(k, wn.dx, wn.lamN);
-      if (wn.mk > 0) wn.lamN.noalias() += wn.Gp.topRows(wn.mk).transpose() * wn.nuv.head(wn.mk);
-    }
-    {
-      Work& w = wk[0];
-      w.lamN = w.p;
-      w.lamN.noalias() += w.P * w.dx;
     }
     {
       Work& w = wk[N];
@@ -1492,6 +1488,19 @@ struct RiccatiIpmSolver::Impl {
 
   // Stage k's slack and inequality-multiplier steps from its du, dx (the forward pass calls it
   // as soon as they are known).
+  // lam_k = P_k dx_k + p_k + Gp_k' nu_k, once the forward pass knows dx_k and nu_k (stage 0:
+  // no propagated rows there).
+  void dynamicsMultiplier(int k) {
+    Work& w = wk[k];
+    if (k == 0) {
+      w.lamN = w.p;
+      w.lamN.noalias() += w.P * w.dx;
+      return;
+    }
+    costToGoGradient(k - 1, w.dx, w.lamN);
+    if (w.mk > 0) w.lamN.noalias() += w.Gp.topRows(w.mk).transpose() * w.nuv.head(w.mk);
+  }
+
   void slackStep(int k) {
     Work& w = wk[k];
     const Vars& v = cur[k];
