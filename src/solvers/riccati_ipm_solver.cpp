@@ -216,6 +216,7 @@ struct RiccatiIpmSolver::Impl {
     RowMatrix L;              // row operations m_max x m_max
     std::vector<int> perm;    // permuted u position -> original u index
     int rho = 0, m = 0, mk = 0, m_next = 0;
+    bool elim_done = false;  // eliminate(k, 0) ran in this factorisation's condensation
     double inconsistency = 0.0;
     std::vector<int> pidx;  // permuted position -> original index in [u; x; 1]
     MatrixXd Wt;            // (nv+1) x nu: u1 = Wt' [u2; x; 1] (first rho columns)
@@ -284,8 +285,11 @@ struct RiccatiIpmSolver::Impl {
   SolverStats st;
   SolverStatus status = SolverStatus::InvalidInput;
   bool have_guess = false;
-  bool curv_shifted = false;              // shiftCurvature() since the last solve / guess
-  bool curv_reuse_active = false;         // this condensation reuses the shifted curvature
+  bool curv_shifted = false;       // shiftCurvature() since the last solve / guess
+  bool curv_reuse_active = false;  // this condensation reuses the shifted curvature
+  // condenseStage() also eliminates the constraint rows (eliminate()): set by newtonSystem()
+  // when the condensation evaluates no curvature (it then runs faster than the recursion)
+  bool elim_in_condensation = false;
   std::vector<char> cost_diagonal;        // per stage, from checkAndSetup()
   std::vector<ProblemCheck> stage_check;  // per stage, checkAndSetup() with a helper
   bool rti_cold = false;  // prepare(): no guess before this call, slacks initialised cold
@@ -927,7 +931,91 @@ struct RiccatiIpmSolver::Impl {
         for (int t = 0; t < nnz; ++t) val[t] = ba[lin[t]];
       }
     }
+    // the elimination, assuming stage k+1 propagates no rows (the recursion checks): here it
+    // runs ahead of the recursion on the helper, when the helper has time for it
+    w.elim_done = k < N && elim_in_condensation;
+    if (w.elim_done) eliminate(k, 0);
     return true;
+  }
+
+  // Stage k's constraint rows E = [C c; Gp_{k+1} BA, Gp_{k+1} b + gp_{k+1}] (m_next = the
+  // rows stage k+1 propagates): Gaussian elimination with full pivoting on the u columns (rank
+  // rho, permutation perm / pidx, row operations L), the echelon form of the state-only rest
+  // (Gp_k, gp_k), and W' = -(U11^-1 [U12 Ex1 e1])' by back substitution. Needs nothing of the
+  // recursion but stage k+1's propagated rows, so without them it runs in the condensation.
+  void eliminate(int k, int m_next) {
+    Work& w = wk[k];
+    const Eval& e = ev[k];
+    const int nv = w.nv;
+    w.m_next = m_next;
+    w.m = w.nc + m_next;
+    const int m = w.m;
+    if (w.nc > 0) {
+      w.E.topLeftCorner(w.nc, nv) = e.C.topRows(w.nc);
+      w.E.col(nv).head(w.nc) = e.c.head(w.nc);
+    }
+    if (m_next > 0) {
+      const Work& wn = wk[k + 1];
+      w.E.block(w.nc, 0, m_next, nv).noalias() = wn.Gp.topRows(m_next) * e.BA;
+      w.E.col(nv).segment(w.nc, m_next) = wn.gp.head(m_next);
+      w.E.col(nv).segment(w.nc, m_next).noalias() += wn.Gp.topRows(m_next) * w.b;
+    }
+    for (int i = 0; i < nu; ++i) w.perm[i] = i;
+    w.rho = 0;
+    if (m > 0) {
+      w.L.topLeftCorner(m, m).setIdentity();
+      // phase 1: full pivoting on the u block
+      double scale = w.E.topLeftCorner(m, nu).lpNorm<Eigen::Infinity>();
+      const double tol = opt.pivot_tol * std::max(1.0, scale);
+      int t = 0;
+      for (; t < std::min(m, nu); ++t) {
+        int ip = t, jp = t;
+        double best_abs = 0.0;
+        for (int j = t; j < nu; ++j)
+          for (int i = t; i < m; ++i)
+            if (std::abs(w.E(i, j)) > best_abs) best_abs = std::abs(w.E(i, j)), ip = i, jp = j;
+        if (best_abs <= tol) break;
+        if (ip != t) {
+          w.E.row(t).swap(w.E.row(ip));
+          w.L.row(t).head(m).swap(w.L.row(ip).head(m));
+        }
+        if (jp != t) {
+          w.E.col(t).head(m).swap(w.E.col(jp).head(m));
+          std::swap(w.perm[t], w.perm[jp]);
+        }
+        const double piv = w.E(t, t);
+        for (int i = t + 1; i < m; ++i) {
+          const double f = w.E(i, t) / piv;
+          if (f == 0.0) continue;
+          w.E.row(i).segment(t, nv + 1 - t) -= f * w.E.row(t).segment(t, nv + 1 - t);
+          w.L.row(i).head(m) -= f * w.L.row(t).head(m);
+          w.E(i, t) = 0.0;
+        }
+      }
+      w.rho = t;
+      if (m > w.rho) w.E.block(w.rho, 0, m - w.rho, nu).setZero();
+      // phase 2: echelon form of the state-only rows
+      w.mk = echelonX(w, w.rho, nu, w.inconsistency);
+      w.Gp.topRows(w.mk) = w.E.block(w.rho, nu, w.mk, nx);
+      w.gp.head(w.mk) = w.E.col(nv).segment(w.rho, w.mk);
+    } else {
+      w.mk = 0;
+      w.inconsistency = 0.0;
+    }
+    const int na = nv + 1;
+    const int rho = w.rho, n2 = na - rho;
+    int* pidx = w.pidx.data();
+    for (int i = 0; i < na; ++i) pidx[i] = i < nu ? w.perm[i] : i;
+    double* ca = w.mcoef.data();
+    const double** pa = w.mptr.data();
+    for (int t = rho - 1; t >= 0; --t) {
+      double* wt = &w.Wt(0, t);
+      for (int i = 0; i < n2; ++i) wt[i] = -w.E(t, rho + i);
+      for (int r = t + 1; r < rho; ++r) ca[r - t - 1] = -w.E(t, r), pa[r - t - 1] = &w.Wt(0, r);
+      multiAxpy(n2, rho - t - 1, ca, pa, wt);
+      const double inv = 1.0 / w.E(t, t);
+      for (int i = 0; i < n2; ++i) wt[i] *= inv;
+    }
   }
 
   // Row echelon reduction of rows [r0, m) of E on the x columns [c0, c0+nx); returns the rank
@@ -1048,69 +1136,16 @@ struct RiccatiIpmSolver::Impl {
       }
       rs.Ha.row(nv).head(nv) = w.hg.transpose();
       rs.Ha(nv, nv) = 0.0;
-      // E = [C c; Gp' BA, Gp' b + gp]
-      w.m_next = wn.mk;
-      w.m = w.nc + wn.mk;
-      const int m = w.m;
-      if (w.nc > 0) {
-        w.E.topLeftCorner(w.nc, nv) = e.C.topRows(w.nc);
-        w.E.col(nv).head(w.nc) = e.c.head(w.nc);
-      }
-      if (wn.mk > 0) {
-        w.E.block(w.nc, 0, wn.mk, nv).noalias() = wn.Gp.topRows(wn.mk) * e.BA;
-        w.E.col(nv).segment(w.nc, wn.mk) = wn.gp.head(wn.mk);
-        w.E.col(nv).segment(w.nc, wn.mk).noalias() += wn.Gp.topRows(wn.mk) * w.b;
-      }
-      for (int i = 0; i < nu; ++i) w.perm[i] = i;
-      w.rho = 0;
-      if (m > 0) {
-        w.L.topLeftCorner(m, m).setIdentity();
-        // phase 1: full pivoting on the u block
-        double scale = w.E.topLeftCorner(m, nu).lpNorm<Eigen::Infinity>();
-        const double tol = opt.pivot_tol * std::max(1.0, scale);
-        int t = 0;
-        for (; t < std::min(m, nu); ++t) {
-          int ip = t, jp = t;
-          double best_abs = 0.0;
-          for (int j = t; j < nu; ++j)
-            for (int i = t; i < m; ++i)
-              if (std::abs(w.E(i, j)) > best_abs) best_abs = std::abs(w.E(i, j)), ip = i, jp = j;
-          if (best_abs <= tol) break;
-          if (ip != t) {
-            w.E.row(t).swap(w.E.row(ip));
-            w.L.row(t).head(m).swap(w.L.row(ip).head(m));
-          }
-          if (jp != t) {
-            w.E.col(t).head(m).swap(w.E.col(jp).head(m));
-            std::swap(w.perm[t], w.perm[jp]);
-          }
-          const double piv = w.E(t, t);
-          for (int i = t + 1; i < m; ++i) {
-            const double f = w.E(i, t) / piv;
-            if (f == 0.0) continue;
-            w.E.row(i).segment(t, nv + 1 - t) -= f * w.E.row(t).segment(t, nv + 1 - t);
-            w.L.row(i).head(m) -= f * w.L.row(t).head(m);
-            w.E(i, t) = 0.0;
-          }
-        }
-        w.rho = t;
-        if (m > w.rho) w.E.block(w.rho, 0, m - w.rho, nu).setZero();
-        // phase 2: echelon form of the state-only rows
-        w.mk = echelonX(w, w.rho, nu, w.inconsistency);
-        w.Gp.topRows(w.mk) = w.E.block(w.rho, nu, w.mk, nx);
-        w.gp.head(w.mk) = w.E.col(nv).segment(w.rho, w.mk);
-      } else {
-        w.mk = 0;
-        w.inconsistency = 0.0;
-      }
+      // the constraint rows' elimination and W' (done in the condensation when stage k+1
+      // propagates no rows, which is what it assumed)
+      if (!(w.elim_done && wn.mk == 0)) eliminate(k, wn.mk);
       // Reduction onto [u2; x; 1] in the permuted order (pidx): with u1 = W [u2; x; 1],
       // Hr = Hp22 + Z'W + W'Z, Z = Hp12 + 1/2 Hp11 W (lower triangles only). The inner
       // dimensions here are rho and nz (a few rows), where column axpys beat Eigen's packed
       // GEMM kernels by a wide margin.
       const int na = nv + 1;
       const int rho = w.rho, n2 = na - rho, nz = nu - rho;
-      int* pidx = w.pidx.data();
-      for (int i = 0; i < na; ++i) pidx[i] = i < nu ? w.perm[i] : i;
+      const int* pidx = w.pidx.data();
       auto ha = [&](int i, int j) { return i >= j ? rs.Ha(i, j) : rs.Ha(j, i); };
       auto Hr = rs.Hr.topLeftCorner(n2, n2);
       // gather the lower triangle of Hp22; the x and 1 rows/columns are not permuted (with
@@ -1126,21 +1161,13 @@ struct RiccatiIpmSolver::Impl {
         }
       }
       if (rho > 0) {
-        // Hp1t = (rows [0, rho) of Hp)', W' by back substitution on U11 = E[0:rho, 0:rho]
+        // Hp1t = (rows [0, rho) of Hp)'
         for (int t = 0; t < rho; ++t) {
           for (int i = 0; i < nu; ++i) w.Hp1t(i, t) = ha(pidx[i], pidx[t]);
           w.Hp1t.col(t).tail(na - nu) = rs.Ha.col(pidx[t]).tail(na - nu);
         }
         double* ca = w.mcoef.data();
         const double** pa = w.mptr.data();
-        for (int t = rho - 1; t >= 0; --t) {
-          double* wt = &w.Wt(0, t);
-          for (int i = 0; i < n2; ++i) wt[i] = -w.E(t, rho + i);
-          for (int r = t + 1; r < rho; ++r) ca[r - t - 1] = -w.E(t, r), pa[r - t - 1] = &w.Wt(0, r);
-          multiAxpy(n2, rho - t - 1, ca, pa, wt);
-          const double inv = 1.0 / w.E(t, t);
-          for (int i = 0; i < n2; ++i) wt[i] *= inv;
-        }
         for (int t = 0; t < rho; ++t) {
           double* zt = &w.Zt(0, t);
           std::copy_n(&w.Hp1t(rho, t), n2, zt);
@@ -1323,6 +1350,7 @@ struct RiccatiIpmSolver::Impl {
   // (prepareStage), so the model evaluations run beside the recursion as well.
   bool newtonSystem(double mu_, bool exact, bool evaluate_stages = false) {
     const auto t0 = Clock::now();
+    elim_in_condensation = !(exact && prob.model().hasConstraintHessian()) || curv_reuse_active;
     const double hess0 = st.hessian_time_s;
     bool ok;
     if (helper) {
@@ -2162,7 +2190,8 @@ SolverStatus RiccatiIpmSolver::feedback(const Eigen::Ref<const Eigen::VectorXd>&
   return impl_->feedback(x0);
 }
 
-bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
+bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out,
+                                       bool eliminate_in_condensation) {
   Impl& I = *impl_;
   if (!I.checkAndSetup()) return false;
   if (!I.have_guess) I.coldStart();
@@ -2172,7 +2201,10 @@ bool RiccatiIpmSolver::debugNewtonStep(double mu, NewtonSystemDump& out) {
     I.have_guess = true;
   }
   I.mu = mu;
-  if (!I.condense(mu, I.opt.exact_hessian) || !I.backward(0.0)) return false;
+  I.elim_in_condensation = eliminate_in_condensation;
+  const bool ok = I.condense(mu, I.opt.exact_hessian) && I.backward(0.0);
+  I.elim_in_condensation = false;
+  if (!ok) return false;
   const Eigen::VectorXd dx0 = I.prob.x0 - I.cur[0].x;
   I.forward(dx0);
   I.dump(dx0, I.ev, out);

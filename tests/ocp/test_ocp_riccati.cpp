@@ -126,11 +126,11 @@ OcpSolution perturbedGuess(const OcpProblem& p, unsigned seed) {
 }
 
 template <class Model>
-void checkNewtonStep(OcpProblem& p, bool multipliers) {
+void checkNewtonStep(OcpProblem& p, bool multipliers, bool eliminate_in_condensation) {
   RiccatiIpmSolver solver(p);
   solver.setInitialGuess(perturbedGuess(p, 3));
   NewtonSystemDump d;
-  ASSERT_TRUE(solver.debugNewtonStep(0.1, d));
+  ASSERT_TRUE(solver.debugNewtonStep(0.1, d, eliminate_in_condensation));
   std::vector<Eigen::VectorXd> dx, du, lam, mu;
   denseKkt(d, p.N(), p.nx(), p.nu(), dx, du, lam, mu);
   double scale = 1.0;
@@ -149,6 +149,16 @@ void checkNewtonStep(OcpProblem& p, bool multipliers) {
     if (mu[k].size()) {
       EXPECT_LE((mu[k] - d.mu[k]).lpNorm<Eigen::Infinity>(), 1e-9 * lscale) << "mu stage " << k;
     }
+  }
+}
+
+// Both ways of eliminating the constraint rows: in the recursion, and in the condensation (the
+// recursion redoing it at the stages before one that propagates state-only rows).
+template <class Model>
+void checkNewtonStep(OcpProblem& p, bool multipliers) {
+  for (bool early : {false, true}) {
+    SCOPED_TRACE(early ? "eliminated in the condensation" : "eliminated in the recursion");
+    checkNewtonStep<Model>(p, multipliers, early);
   }
 }
 

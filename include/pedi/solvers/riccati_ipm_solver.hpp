@@ -110,7 +110,10 @@ class RiccatiIpmSolver final : public OcpSolver {
 
   /// Test/diagnostic hook: linearises at the current guess with barrier parameter mu, runs the
   /// recursion and copies the Newton system and its solution out (allocates; not real-time).
-  bool debugNewtonStep(double mu, NewtonSystemDump& out);
+  /// `eliminate_in_condensation`: the constraint rows are eliminated while condensing (as the
+  /// factorisations without evaluated curvature do), the recursion redoing it where a later
+  /// stage propagates rows; else in the recursion.
+  bool debugNewtonStep(double mu, NewtonSystemDump& out, bool eliminate_in_condensation = false);
   /// Test/diagnostic hook: a chord step at the current guess on the factorisation made by the
   /// last debugNewtonStep() (whose evaluation it keeps), copied out as debugNewtonStep() does;
   /// h, b, c and dx0 are the chord step's right-hand sides, H, A, B, Cx, Cu the factorisation's.
