@@ -182,16 +182,13 @@ void rtiStep(benchmark::State& st, Instance inst, int threads = 1) {
   st.counters["not_rti"] = fails;
 }
 
-const Instance kInstances[] = {Instance::StanceForward, Instance::Spin, Instance::LateralStep,
-                               Instance::TrboPush};
-
 std::string key(const char* what, Instance i, const char* be) {
   return std::string(what) + "/" + name(i) + "/" + be;
 }
 
 void registerAll() {
   using B = ocp::SolverBackend;
-  for (Instance i : kInstances) {
+  for (Instance i : kAllInstances) {
     benchmark::RegisterBenchmark(key("cold", i, "riccati").c_str(), [i](benchmark::State& s) {
       coldSolve(s, i, B::RiccatiIpm);
     })->Unit(benchmark::kMillisecond);
@@ -221,7 +218,7 @@ void registerAll() {
       warmSolve(s, i, B::Ipopt, 25);
     })->Unit(benchmark::kMillisecond);
   }
-  for (Instance i : kInstances)
+  for (Instance i : kAllInstances)
     benchmark::RegisterBenchmark(key("paired", i, "ipopt_vs_riccati_2t").c_str(),
                                  [i](benchmark::State& s) { pairedRatio(s, i); })
         ->Unit(benchmark::kMillisecond)
@@ -278,7 +275,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
         kRiccatiPerIpopt);
     std::printf("%-16s %11s %9s %7s %22s %9s\n", "instance", "riccati_2t", "ipopt", "ratio",
                 "riccati_2t_after_ipopt", "ratio");
-    for (Instance i : kInstances) {
+    for (Instance i : kAllInstances) {
       const std::string k = key("paired", i, "ipopt_vs_riccati_2t") + "#";
       std::printf("%-16s %11.3f %9.3f %6.1fx %22.3f %8.1fx\n", name(i),
                   paired_[k + "riccati_2t_p50_ms"], paired_[k + "ipopt_p50_ms"],
@@ -308,7 +305,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     std::printf("\nTargets (issue 4; two threads, median call) and the paper's NMPC rate\n");
     std::printf("%-16s %13s %13s %17s %22s\n", "instance", "warm<=2ms", "rti<=0.5ms", "paired>=25x",
                 "rate (paper 175 Hz)");
-    for (Instance i : kInstances) {
+    for (Instance i : kAllInstances) {
       const double w2 = get(key("warm", i, "riccati_2t")), r2 = get(key("rti", i, "riccati_2t"));
       const double ratio = paired_[key("paired", i, "ipopt_vs_riccati_2t") + "#ratio"];
       std::printf("%-16s %6.2f %-6s %6.3f %-6s %9.1fx %-6s %13.0f Hz warm\n", name(i), w2,
@@ -327,7 +324,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     std::printf("%-16s %7s %7s %8s %9s %7s %7s %8s %7s %10s %7s %7s %8s %11s\n", "instance", "cold",
                 "warm", "warm_p99", "warm_newt", "rti", "rti_p99", "warm_2t", "rti_2t",
                 "ipopt_warm", "ip/warm", "ip/rti", "ip/warm2t", "it warm/ip");
-    for (Instance i : kInstances) {
+    for (Instance i : kAllInstances) {
       const double c = get(key("cold", i, "riccati")), w = get(key("warm", i, "riccati")),
                    r = get(key("rti", i, "riccati")), ip = get(key("warm", i, "ipopt")),
                    w2 = get(key("warm", i, "riccati_2t")), r2 = get(key("rti", i, "riccati_2t"));

@@ -16,6 +16,9 @@
 namespace pedi::nmpc_test {
 
 enum class Instance { StanceForward, Spin, LateralStep, TrboPush };
+/// The four instances, in the order the tests and the benchmark report them.
+inline constexpr Instance kAllInstances[] = {Instance::StanceForward, Instance::Spin,
+                                             Instance::LateralStep, Instance::TrboPush};
 inline const char* name(Instance i) {
   switch (i) {
     case Instance::StanceForward:

@@ -44,9 +44,7 @@ int compareChord(Instance inst) {
 
 TEST(NmpcChord, ChordStepsPlanWhatNewtonStepsPlan) {
   int chords = 0;
-  for (Instance inst :
-       {Instance::StanceForward, Instance::Spin, Instance::LateralStep, Instance::TrboPush})
-    chords += compareChord(inst);
+  for (Instance inst : kAllInstances) chords += compareChord(inst);
   EXPECT_GT(chords, 6) << "warm solves should end with a chord step";
 }
 
@@ -79,9 +77,7 @@ void compareCurvatureReuse(Instance inst) {
 }  // namespace
 
 TEST(NmpcCurvatureReuse, ShiftedCurvaturePlansWhatEvaluatedCurvaturePlans) {
-  for (Instance inst :
-       {Instance::StanceForward, Instance::Spin, Instance::LateralStep, Instance::TrboPush})
-    compareCurvatureReuse(inst);
+  for (Instance inst : kAllInstances) compareCurvatureReuse(inst);
 }
 
 // Only a guess declared shifted reuses the curvature, once: shift() (or shiftCurvature() after

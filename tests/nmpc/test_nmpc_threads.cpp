@@ -44,9 +44,7 @@ void compareThreads(Instance inst) {
 }  // namespace
 
 TEST(NmpcThreads, TwoThreadsGiveBitwiseTheSameClosedLoop) {
-  for (Instance inst :
-       {Instance::StanceForward, Instance::Spin, Instance::LateralStep, Instance::TrboPush})
-    compareThreads(inst);
+  for (Instance inst : kAllInstances) compareThreads(inst);
 }
 
 TEST(NmpcThreads, CreatingAndDestroyingManyThreadedSolversIsSafe) {
