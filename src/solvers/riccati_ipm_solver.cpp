@@ -856,17 +856,13 @@ struct RiccatiIpmSolver::Impl {
         if (!ok) return false;
         if (!std::isfinite(w.H.sum())) return false;  // (Eigen's allFinite() is a scalar loop)
         // the curvature alone (H less the cost Hessian), kept for the next warm solve's first
-        // step
-        for (int j = 0; j < nv; ++j) std::copy_n(&w.H(j, j), nv - j, &w.Hcurv(j, j));
+        // step; stages with a diagonal cost Hessian only (the NMPC's; with a general one the
+        // next step evaluates the curvature)
         if (w.hcost_diagonal) {
+          for (int j = 0; j < nv; ++j) std::copy_n(&w.H(j, j), nv - j, &w.Hcurv(j, j));
           w.Hcurv.diagonal() -= w.hdiag;
-        } else {
-          const StageCost& c = prob.cost[k];
-          w.Hcurv.topLeftCorner(w.nu, w.nu) -= c.R;
-          w.Hcurv.bottomRightCorner(nx, nx) -= c.Q;
-          w.Hcurv.bottomLeftCorner(nx, w.nu) -= c.M;
+          w.curv_valid = true;
         }
-        w.curv_valid = true;
       }
     } else {
       w.curv_valid = false;
@@ -1514,10 +1510,8 @@ struct RiccatiIpmSolver::Impl {
     if (helper) helper->finish();
   }
 
-  // Stage k's slack and inequality-multiplier steps from its du, dx (the forward pass calls it
-  // as soon as they are known).
-  // lam_k = P_k dx_k + p_k + Gp_k' nu_k, once the forward pass knows dx_k and nu_k (stage 0:
-  // no propagated rows there).
+  // lam_k = P_k dx_k + p_k + Gp_k' nu_k, once the forward pass knows dx_k and nu_k (at stage 0
+  // nu_0 is zero: x_0 is fixed).
   void dynamicsMultiplier(int k) {
     Work& w = wk[k];
     if (k == 0) {
@@ -1529,6 +1523,8 @@ struct RiccatiIpmSolver::Impl {
     if (w.mk > 0) w.lamN.noalias() += w.Gp.topRows(w.mk).transpose() * w.nuv.head(w.mk);
   }
 
+  // Stage k's slack and inequality-multiplier steps from its du, dx (the forward pass calls it
+  // as soon as they are known).
   void slackStep(int k) {
     Work& w = wk[k];
     const Vars& v = cur[k];
