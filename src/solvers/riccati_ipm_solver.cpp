@@ -844,6 +844,9 @@ struct RiccatiIpmSolver::Impl {
           double* dst = &w.H(j, j);
           for (int i = 0; i < nv - j; ++i) dst[i] += src[i];
         }
+        // reused once: only an evaluated curvature is shifted on (else it would age a stage
+        // per solve whenever a warm solve ends after this one factorisation)
+        w.curv_valid = false;
       } else {
         const auto th = Clock::now();
         curvature_evaluations.fetch_add(1, std::memory_order_relaxed);
@@ -858,7 +861,7 @@ struct RiccatiIpmSolver::Impl {
         // the curvature alone (H less the cost Hessian), kept for the next warm solve's first
         // step; stages with a diagonal cost Hessian only (the NMPC's; with a general one the
         // next step evaluates the curvature)
-        if (w.hcost_diagonal) {
+        if (w.hcost_diagonal && opt.reuse_shifted_curvature) {
           for (int j = 0; j < nv; ++j) std::copy_n(&w.H(j, j), nv - j, &w.Hcurv(j, j));
           w.Hcurv.diagonal() -= w.hdiag;
           w.curv_valid = true;

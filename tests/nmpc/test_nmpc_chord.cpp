@@ -112,6 +112,18 @@ TEST(NmpcCurvatureReuse, OnlyAShiftedGuessReusesTheCurvatureOnce) {
   solver.shift();
   solver.reset();
   EXPECT_EQ(evaluationsSaved("reset"), 0);
+  // a solve whose only factorisation reused the curvature leaves only what it evaluated (stages
+  // N-1 and N) to shift on: the next shifted solve reuses stage N-1's, now at N-2, and
+  // evaluates the rest (a reused curvature would age one stage per solve)
+  solver.shift();
+  solver.options().max_iterations = 1;
+  nmpc.problem().x0[trb::kVel + trb::kTorsoPos] += 0.01;
+  solver.solve();
+  EXPECT_EQ(solver.stats().iterations, 1);
+  EXPECT_EQ(solver.stats().curvature_evaluations, 2);  // stages N-1 and N
+  solver.options().max_iterations = 100;
+  solver.shift();
+  EXPECT_EQ(evaluationsSaved("shift after a solve on the reused curvature only"), 1);
   // (with the exact curvature, which the real-time iteration evaluates at the shifted point)
   solver.options().rti_exact_hessian = true;
   solver.shift();

@@ -88,7 +88,8 @@ class RiccatiIpmSolver final : public OcpSolver {
   /// stage forward (stage k of the guess = stage k+1 of the solution, as shift() moves it): the
   /// first Newton step of the next solve() then uses, at stage k < N-1, the constraint curvature
   /// that the last solve's last factorisation evaluated at stage k+1 (kept where that stage's
-  /// cost Hessian was diagonal), instead of evaluating it (options().reuse_shifted_curvature). The
+  /// cost Hessian was diagonal, and not passed on where it was itself reused), instead of
+  /// evaluating it (options().reuse_shifted_curvature). The
   /// later steps evaluate it at their own iterate, so the optimum does not change; the reused
   /// curvature differs from the exact one by about the last solve's last step. Cleared by
   /// setInitialGuess(), prepare() and a cold start (reset()).
