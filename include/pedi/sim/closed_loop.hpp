@@ -1,0 +1,93 @@
+#pragma once
+// The locomotion controller closed around the MuJoCo robot, each loop at its own rate in
+// simulated time (docs/simulation.md):
+//
+//   physics every physics_dt (0.25 ms)   state at 1 kHz   WBC at 800 Hz   NMPC at its rate
+//
+// A loop is due at the first physics step at or after its next tick (k / rate), so every rate
+// holds on average, also one (175 Hz) whose period is not a multiple of the physics step. An
+// NMPC plan reaches the WBC `nmpc_delay_s` after the state it was solved from (default 2 ms,
+// about one warm solve on the reference machine, so that a run is deterministic), or, with
+// delay_from_solve_time, after the solve's measured wall time (realistic, not reproducible).
+#include <Eigen/Core>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "pedi/control/locomotion_controller.hpp"
+#include "pedi/sim/mujoco_sim.hpp"
+
+namespace pedi::sim {
+
+struct ClosedLoopConfig {
+  double state_rate_hz = 1000.0;
+  double wbc_rate_hz = 800.0;
+  double nmpc_delay_s = 0.002;
+  bool delay_from_solve_time = false;
+};
+
+/// Where the time of a run went (wall seconds).
+struct ClosedLoopTiming {
+  double physics_s = 0.0, state_s = 0.0, wbc_s = 0.0, nmpc_s = 0.0;
+  double total() const { return physics_s + state_s + wbc_s + nmpc_s; }
+};
+
+class ClosedLoopRunner {
+ public:
+  /// Both must outlive the runner. The NMPC rate is the controller's (config().nmpc_rate_hz).
+  ClosedLoopRunner(MujocoSim& sim, LocomotionController& controller,
+                   const ClosedLoopConfig& config = {});
+
+  /// Restarts the schedule at the simulator's current time (call after MujocoSim::reset).
+  void restart();
+  /// One physics step, with every loop that is due before it.
+  void step();
+  /// Steps until the simulated time has advanced by `seconds`; `each_step` (optional) runs
+  /// after every physics step.
+  void run(double seconds, const std::function<void()>& each_step = {});
+
+  double time() const { return sim_.time(); }
+  /// The latest 1 kHz state sample the controllers use (rbd convention).
+  const WbcState& state() const { return state_; }
+  const WbcCommand& lastWbcCommand() const { return *last_cmd_; }
+  const ClosedLoopTiming& timing() const { return timing_; }
+  MujocoSim& sim() { return sim_; }
+  LocomotionController& controller() { return ctrl_; }
+
+ private:
+  MujocoSim& sim_;
+  LocomotionController& ctrl_;
+  ClosedLoopConfig cfg_;
+  WbcState state_;
+  JointCommand joint_cmd_;
+  const WbcCommand* last_cmd_ = nullptr;
+  double next_state_ = 0.0, next_wbc_ = 0.0, next_nmpc_ = 0.0;
+  double activate_at_ = -1.0;  ///< when the pending NMPC plan reaches the WBC (< 0: none)
+  long state_ticks_ = 0, wbc_ticks_ = 0, nmpc_ticks_ = 0;
+  double t_start_ = 0.0;
+  ClosedLoopTiming timing_;
+};
+
+/// A CSV log: one header, rows of numbers. Rows are written as they come.
+class CsvLog {
+ public:
+  /// Creates the parent folders. Throws std::runtime_error when the file cannot be written.
+  CsvLog(const std::string& path, const std::vector<std::string>& columns);
+  ~CsvLog();
+  CsvLog(const CsvLog&) = delete;
+  CsvLog& operator=(const CsvLog&) = delete;
+  /// Values in column order (the count must match; otherwise throws std::invalid_argument).
+  void row(const std::vector<double>& values);
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+  std::size_t ncols_;
+  std::FILE* f_ = nullptr;
+};
+
+/// Runs `python3 script args` (Debian's /usr/bin/python3 when present) to draw a plot; returns
+/// false, with a message on stderr, when Python or matplotlib is missing.
+bool runPlotScript(const std::string& script, const std::string& args);
+
+}  // namespace pedi::sim

@@ -1,0 +1,120 @@
+#include "pedi/sim/closed_loop.hpp"
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <stdexcept>
+
+namespace pedi::sim {
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) {
+  return std::chrono::duration<double>(Clock::now() - t0).count();
+}
+}  // namespace
+
+ClosedLoopRunner::ClosedLoopRunner(MujocoSim& sim, LocomotionController& controller,
+                                   const ClosedLoopConfig& config)
+    : sim_(sim), ctrl_(controller), cfg_(config) {
+  if (!(cfg_.state_rate_hz > 0.0) || !(cfg_.wbc_rate_hz > 0.0) || !(cfg_.nmpc_delay_s >= 0.0))
+    throw std::invalid_argument("ClosedLoopRunner: rates must be positive, the delay >= 0");
+  const int nj = sim.numJoints();
+  state_.q = Eigen::VectorXd::Zero(7 + nj);
+  state_.v = Eigen::VectorXd::Zero(6 + nj);
+  joint_cmd_ = JointCommand::zero(nj);
+  restart();
+}
+
+void ClosedLoopRunner::restart() {
+  t_start_ = sim_.time();
+  state_ticks_ = wbc_ticks_ = nmpc_ticks_ = 0;
+  next_state_ = next_wbc_ = next_nmpc_ = t_start_;
+  activate_at_ = -1.0;
+  sim_.trueState(state_.q, state_.v);
+}
+
+void ClosedLoopRunner::step() {
+  const double t = sim_.time(), half = 0.5 * sim_.physicsDt();
+  if (t >= next_state_ - half) {
+    const auto t0 = Clock::now();
+    sim_.trueState(state_.q, state_.v);
+    timing_.state_s += since(t0);
+    next_state_ = t_start_ + static_cast<double>(++state_ticks_) / cfg_.state_rate_hz;
+  }
+  if (activate_at_ >= 0.0 && t >= activate_at_ - half) {
+    ctrl_.activatePlan();
+    activate_at_ = -1.0;
+  }
+  if (t >= next_nmpc_ - half) {
+    if (activate_at_ >= 0.0) ctrl_.activatePlan();  // a delay longer than the NMPC period
+    const auto t0 = Clock::now();
+    ctrl_.solveNmpc(t, state_);
+    const double wall = since(t0);
+    timing_.nmpc_s += wall;
+    activate_at_ = t + (cfg_.delay_from_solve_time ? wall : cfg_.nmpc_delay_s);
+    if (activate_at_ < t + half) {
+      ctrl_.activatePlan();
+      activate_at_ = -1.0;
+    }
+    next_nmpc_ = t_start_ + static_cast<double>(++nmpc_ticks_) / ctrl_.config().nmpc_rate_hz;
+  }
+  if (t >= next_wbc_ - half) {
+    const auto t0 = Clock::now();
+    last_cmd_ = &ctrl_.computeTorques(t, state_);
+    joint_cmd_.tau_ff = last_cmd_->tau;
+    sim_.setCommand(joint_cmd_);
+    timing_.wbc_s += since(t0);
+    next_wbc_ = t_start_ + static_cast<double>(++wbc_ticks_) / cfg_.wbc_rate_hz;
+  }
+  const auto t0 = Clock::now();
+  sim_.step();
+  timing_.physics_s += since(t0);
+}
+
+void ClosedLoopRunner::run(double seconds, const std::function<void()>& each_step) {
+  const double t_end = sim_.time() + seconds - 0.5 * sim_.physicsDt();
+  while (sim_.time() < t_end) {
+    step();
+    if (each_step) each_step();
+  }
+}
+
+CsvLog::CsvLog(const std::string& path, const std::vector<std::string>& columns)
+    : path_(path), ncols_(columns.size()) {
+  const std::filesystem::path p(path);
+  if (p.has_parent_path()) std::filesystem::create_directories(p.parent_path());
+  f_ = std::fopen(path.c_str(), "w");
+  if (!f_) throw std::runtime_error("CsvLog: cannot write '" + path + "'");
+  for (std::size_t i = 0; i < columns.size(); ++i)
+    std::fprintf(f_, "%s%s", i ? "," : "", columns[i].c_str());
+  std::fprintf(f_, "\n");
+}
+
+CsvLog::~CsvLog() {
+  if (f_) std::fclose(f_);
+}
+
+void CsvLog::row(const std::vector<double>& values) {
+  if (values.size() != ncols_)
+    throw std::invalid_argument("CsvLog: " + std::to_string(values.size()) + " values for " +
+                                std::to_string(ncols_) + " columns");
+  for (std::size_t i = 0; i < values.size(); ++i)
+    std::fprintf(f_, "%s%.9g", i ? "," : "", values[i]);
+  std::fprintf(f_, "\n");
+}
+
+bool runPlotScript(const std::string& script, const std::string& args) {
+  const char* py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string check = std::string(py) + " -c 'import matplotlib' >/dev/null 2>&1";
+  if (std::system(check.c_str()) != 0) {
+    std::fprintf(stderr, "plot skipped: %s has no matplotlib (apt-get install python3-matplotlib)\n",
+                 py);
+    return false;
+  }
+  const std::string cmd = std::string(py) + " " + script + " " + args;
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace pedi::sim
