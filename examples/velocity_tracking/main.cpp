@@ -83,7 +83,7 @@ int main(int argc, char** argv) {
   }
   (void)threaded;
   const auto robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
-  const pedi::TrbParams params = pedi::TrbParams::fromUrdf(robot);
+  const pedi::TrbParams params = pedi::rbd::trbParams(robot);
   pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_flat.xml"), robot, sim_cfg);
   Eigen::VectorXd q0 = robot.neutralConfiguration();
   q0[2] = 0.77982 + cfg.wbc.wheel_radius_m + 0.001;

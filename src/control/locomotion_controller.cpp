@@ -28,7 +28,7 @@ WheelMode wheelMode(ContactMode m) {
 LocomotionConfig LocomotionConfig::tron1() {
   LocomotionConfig c;
   c.nmpc.warm_start = NmpcWarmStart::Keep;
-  c.nmpc.max_iterations = 20;
+  c.nmpc.max_iterations = 50;
   return c;
 }
 
@@ -43,15 +43,16 @@ LocomotionController::LocomotionController(const rbd::RobotModel& robot, const T
     throw std::invalid_argument("LocomotionController: the NMPC model must be Trb");
   if (!(cfg_.nmpc_rate_hz > 0.0) || !std::isfinite(cfg_.nmpc_rate_hz))
     throw std::invalid_argument("LocomotionController: nmpc_rate_hz must be positive");
-  if (!(cfg_.support_shift_time_s > 0.0) || !(cfg_.support_shift_fraction >= 0.0) ||
-      !(cfg_.support_shift_fraction <= 1.0))
-    throw std::invalid_argument("LocomotionController: bad support shift settings");
+  if (!(cfg_.support_shift_time_s > 0.0) || !std::isfinite(cfg_.support_shift_time_s) ||
+      !(cfg_.support_hold_time_s >= 0.0) || !std::isfinite(cfg_.support_hold_time_s))
+    throw std::invalid_argument("LocomotionController: support_shift_time_s must be positive");
   nmpc_ = std::make_unique<Nmpc>(params_, cfg_.nmpc);
   wbc_ = std::make_unique<Wbc>(robot, cfg_.wbc);
   ref_ = nmpc_->makeReference();
   schedule_ = ContactSchedule::ground(cfg_.nmpc.horizon);
   x0_ = Eigen::VectorXd::Zero(nmpc_->nx());
   x_hold_ = Eigen::VectorXd::Zero(nmpc_->nx());
+  shift_.assign(static_cast<std::size_t>(cfg_.nmpc.horizon + 1), Eigen::Matrix<double, 9, 1>::Zero());
   TrbPlan empty;
   empty.resize(cfg_.nmpc.horizon, nmpc_->nx(), nmpc_->nu());
   plans_ = std::make_unique<TripleBuffer<TrbPlan>>(empty);
@@ -76,14 +77,31 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
     stance_height_m_[st.wheel] = st.landing_mode == ContactMode::Object ? object_top : 0.0;
     stance_mode_[st.wheel] = wheelMode(st.landing_mode);
   }
+  // Anchor the reference at the measured wheels, not at the torso: the torso's own lateral
+  // shifts (over a stance wheel) must not drag the wheel references along.
+  {
+    const double yaw0 = ref_.x[0][trb::kTorsoEuler + 2];
+    const Eigen::Vector3d lateral0(-std::sin(yaw0), std::cos(yaw0), 0.0);
+    const Eigen::Vector3d mid_x0 =
+        0.5 * (x0_.segment<3>(trb::wheelPos(0)) + x0_.segment<3>(trb::wheelPos(1))) -
+        0.5 * (stance_offset_m_[0] + stance_offset_m_[1]) * lateral0;
+    const Eigen::Vector3d mid_ref =
+        0.5 * (ref_.x[0].segment<3>(trb::wheelPos(0)) + ref_.x[0].segment<3>(trb::wheelPos(1)));
+    Eigen::Vector3d delta = mid_x0 - mid_ref;
+    delta.z() = 0.0;
+    for (int k = 0; k <= N; ++k) {
+      ref_.x[k].segment<3>(trb::kTorsoPos) += delta;
+      for (int i = 0; i < 2; ++i) ref_.x[k].segment<3>(trb::wheelPos(i)) += delta;
+    }
+  }
   for (int k = 0; k <= N; ++k) {
     const double tk = t + k * dt;
     Eigen::VectorXd& xr = ref_.x[k];
     const double yaw = xr[trb::kTorsoEuler + 2];
     const Eigen::Vector3d lateral(-std::sin(yaw), std::cos(yaw), 0.0);
-    std::array<double, 2> offset = stance_offset_m_, height = stance_height_m_;
+    std::array<double, 2> offset = stance_offset_m_, surface = stance_height_m_, arc{0.0, 0.0};
     std::array<WheelMode, 2> mode = stance_mode_;
-    double support = 0.0;  // 0: both wheels carry, 1: the torso over the stance wheel
+    double support = 0.0;  // 0: both wheels carry, 1: the COM over the stance wheel
     if (stepping && st.touchdown_time_s > st.lift_time_s) {
       const int i = st.wheel;
       const double sigma = (tk - st.lift_time_s) / (st.touchdown_time_s - st.lift_time_s);
@@ -91,37 +109,53 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
       if (tk >= st.lift_time_s) {
         const double b = smoothStep(sigma);
         offset[i] = (1.0 - b) * stance_offset_m_[i] + b * st.lateral_offset_m;
-        height[i] = (1.0 - b) * stance_height_m_[i] + b * land_h;
-        if (sigma < 1.0) height[i] += st.lift_height_m * std::sin(M_PI * sigma);
+        surface[i] = (1.0 - b) * stance_height_m_[i] + b * land_h;
+        if (sigma < 1.0) arc[i] = st.lift_height_m * std::sin(M_PI * sigma);
         mode[i] = sigma < 1.0 ? WheelMode::Swing : wheelMode(st.landing_mode);
       }
-      const double T = cfg_.support_shift_time_s;
+      // The COM arrives over the stance wheel support_hold before lift-off and leaves it
+      // support_hold after touchdown.
+      const double T = cfg_.support_shift_time_s, H = cfg_.support_hold_time_s;
       if (tk < st.touchdown_time_s)
-        support = smoothStep((tk - (st.lift_time_s - T)) / T);
+        support = smoothStep((tk - (st.lift_time_s - H - T)) / T);
       else
-        support = 1.0 - smoothStep((tk - st.touchdown_time_s) / T);
+        support = 1.0 - smoothStep((tk - st.touchdown_time_s - H) / T);
     }
     for (int i = 0; i < 2; ++i) {
-      xr.segment<3>(trb::wheelPos(i)) += offset[i] * lateral;
-      xr[trb::wheelPos(i) + 2] += height[i];
+      const Eigen::Vector3d d = offset[i] * lateral + Eigen::Vector3d(0, 0, surface[i] + arc[i]);
+      xr.segment<3>(trb::wheelPos(i)) += d;
+      shift_[k].segment<3>(3 + 3 * i) = d;
     }
     Eigen::Vector3d torso = xr.segment<3>(trb::kTorsoPos);
+    const Eigen::Vector3d torso_before = torso;
     torso += 0.5 * (offset[0] + offset[1]) * lateral;
     if (support > 0.0) {
-      const int stance = 1 - st.wheel;
-      const double d = (xr.segment<3>(trb::wheelPos(stance)) - torso).dot(lateral);
-      torso += support * cfg_.support_shift_fraction * d * lateral;
+      // Where the torso puts the three bodies' COM over the stance wheel.
+      const int sw = st.wheel, sn = 1 - st.wheel;
+      const Eigen::Vector3d p_st = xr.segment<3>(trb::wheelPos(sn));
+      const Eigen::Vector3d p_sw = xr.segment<3>(trb::wheelPos(sw));
+      const double mt = params_.torso_mass_kg, mw = params_.wheel_mass_kg;
+      const double target = ((mt + 2.0 * mw) * p_st - mw * (p_st + p_sw)).dot(lateral) / mt;
+      torso += support * (target - torso.dot(lateral)) * lateral;
     }
-    torso.z() += cmd.torso_height_offset_m + 0.5 * (height[0] + height[1]) * (1.0 - support);
+    torso.z() += cmd.torso_height_offset_m + 0.5 * (surface[0] + surface[1]);
     xr.segment<3>(trb::kTorsoPos) = torso;
+    shift_[k].head<3>() = torso - torso_before;
     xr[trb::kTorsoEuler + 1] += cmd.torso_pitch_offset_rad;
-    (void)nq;
     if (k < N) {
       schedule_[k].wheel = mode;
       Eigen::VectorXd& ur = ref_.u[k];
       for (int i = 0; i < 2; ++i)
         if (mode[i] == WheelMode::Swing) ur.segment<3>(trb::grf(i)).setZero();
     }
+  }
+  // The velocities of the shifts, so that the reference is consistent with itself.
+  for (int k = 0; k <= N; ++k) {
+    const int a = std::min(k, N - 1);
+    const Eigen::Matrix<double, 9, 1> rate = (shift_[a + 1] - shift_[a]) / dt;
+    Eigen::VectorXd& xr = ref_.x[k];
+    xr.segment<3>(nq + trb::kTorsoPos) += rate.head<3>();
+    for (int i = 0; i < 2; ++i) xr.segment<3>(nq + trb::wheelPos(i)) += rate.segment<3>(3 + 3 * i);
   }
 }
 

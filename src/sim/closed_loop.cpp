@@ -105,6 +105,8 @@ void CsvLog::row(const std::vector<double>& values) {
   std::fprintf(f_, "\n");
 }
 
+void CsvLog::flush() { std::fflush(f_); }
+
 bool runPlotScript(const std::string& script, const std::string& args) {
   const char* py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
   const std::string check = std::string(py) + " -c 'import matplotlib' >/dev/null 2>&1";

@@ -7,10 +7,34 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "pedi/control/trb_state_mapping.hpp"
+#include "pedi/rbd/algorithms.hpp"
+
 namespace pedi::sim {
 
 std::string sceneFile(const std::string& name) {
   return std::string(PEDI_MODELS_DIR) + "/tron1/" + name;
+}
+
+Eigen::VectorXd standingConfiguration(const rbd::RobotModel& robot, const std::string& wheel_frame,
+                                      double wheel_radius_m, double clearance_m) {
+  Eigen::VectorXd q = robot.neutralConfiguration();
+  rbd::RobotData data(robot);
+  rbd::forwardKinematics(robot, data, q, Eigen::VectorXd::Zero(robot.nv()));
+  const double wheel_z = rbd::framePlacement(robot, data, robot.frameId(wheel_frame)).p.z();
+  q[2] = -wheel_z + wheel_radius_m + clearance_m;
+  return q;
+}
+
+TorsoMotion torsoMotion(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
+  TorsoMotion m;
+  const Eigen::Matrix3d R = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  m.position_W = q.head<3>();
+  m.rpy = eulerZyxFromRotation(R);
+  m.velocity_W = v.head<3>();
+  m.omega_W = R * v.segment<3>(3);
+  m.forward_speed_mps = m.velocity_W.dot(Eigen::Vector3d(std::cos(m.rpy.z()), std::sin(m.rpy.z()), 0.0));
+  return m;
 }
 
 JointCommand JointCommand::zero(int n) {
@@ -240,4 +264,12 @@ double MujocoSim::normalContactForce(const std::string& geom) const {
   return total;
 }
 
+}  // namespace pedi::sim
+
+namespace pedi::sim {
+Eigen::Vector3d MujocoSim::sitePosition(const std::string& site) const {
+  const int id = mj_name2id(m_, mjOBJ_SITE, site.c_str());
+  if (id < 0) throw std::invalid_argument("MujocoSim: no site '" + site + "'");
+  return Eigen::Vector3d(d_->site_xpos[3 * id], d_->site_xpos[3 * id + 1], d_->site_xpos[3 * id + 2]);
+}
 }  // namespace pedi::sim

@@ -19,6 +19,7 @@
 #include <atomic>
 #include <memory>
 #include <thread>
+#include <vector>
 
 #include "pedi/control/trb_plan.hpp"
 #include "pedi/control/trb_state_mapping.hpp"
@@ -55,11 +56,11 @@ struct LocomotionConfig {
   WbcConfig wbc = WbcConfig::tron1();
   double nmpc_rate_hz = 100.0;
   bool use_rti = false;  ///< real-time iterations (prepare + feedback) instead of full solves
-  /// Before lift-off and after touchdown the torso reference moves over the stance wheel over
-  /// this time [s] (the NMPC previews it over its horizon).
-  double support_shift_time_s = 0.3;
-  /// Fraction of the way from the torso's nominal lateral position to the stance wheel.
-  double support_shift_fraction = 0.9;
+  /// Before lift-off the torso reference moves over this time [s] to where the three bodies'
+  /// COM is above the stance wheel, and back after touchdown (the NMPC previews it).
+  double support_shift_time_s = 1.2;
+  /// The COM stays over the stance wheel this long before lift-off and after touchdown [s].
+  double support_hold_time_s = 0.3;
 
   /// Tron1 defaults: TRB NMPC warm-started without shifting (it runs faster than its dt),
   /// at most 20 iterations per solve.
@@ -112,6 +113,9 @@ class LocomotionController {
   const Nmpc& nmpc() const { return *nmpc_; }
   const Wbc& wbc() const { return *wbc_; }
   const TrbParams& params() const { return params_; }
+  /// The reference and schedule of the last NMPC solve (planner side).
+  const NmpcReference& nmpcReference() const { return ref_; }
+  const ContactSchedule& nmpcSchedule() const { return schedule_; }
   /// The TRB state of the last NMPC solve.
   const Eigen::VectorXd& lastTrbState() const { return x0_; }
 
@@ -137,6 +141,8 @@ class LocomotionController {
   NmpcReference ref_;
   ContactSchedule schedule_;
   Eigen::VectorXd x0_, x_hold_;
+  /// Per reference stage: what buildReference added to the torso and wheel positions.
+  std::vector<Eigen::Matrix<double, 9, 1>> shift_;
   std::unique_ptr<TripleBuffer<TrbPlan>> plans_;        ///< planner -> WBC
   std::unique_ptr<TripleBuffer<PlannerInput>> inputs_;  ///< WBC tick -> planner thread
   bool pending_ok_ = false;

@@ -78,6 +78,8 @@ class CsvLog {
   CsvLog& operator=(const CsvLog&) = delete;
   /// Values in column order (the count must match; otherwise throws std::invalid_argument).
   void row(const std::vector<double>& values);
+  /// Writes what is buffered (before a plot script reads the file).
+  void flush();
   const std::string& path() const { return path_; }
 
  private:

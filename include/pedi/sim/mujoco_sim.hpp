@@ -27,6 +27,18 @@ namespace pedi::sim {
 /// Absolute path of a scene in the project's models/tron1/ folder.
 std::string sceneFile(const std::string& name);
 
+/// The robot standing on flat ground at height `ground_z`: joints at 0 (Tron1's default pose),
+/// base upright at the origin with the lowest wheel point `clearance_m` above the ground.
+Eigen::VectorXd standingConfiguration(const rbd::RobotModel& robot, const std::string& wheel_frame,
+                                      double wheel_radius_m, double clearance_m = 0.001);
+
+/// Torso motion read from a full state (rbd convention): what the examples report.
+struct TorsoMotion {
+  Eigen::Vector3d position_W, rpy, velocity_W, omega_W;
+  double forward_speed_mps = 0.0;  ///< velocity along the heading (yaw) direction
+};
+TorsoMotion torsoMotion(const Eigen::VectorXd& q, const Eigen::VectorXd& v);
+
 /// Joint command of one control tick (the Tron1 low-level drive law, docs/simulation.md):
 /// tau = kp (q_des - q) + kd (dq_des - dq) + tau_ff, clamped to the motor range.
 struct JointCommand {
@@ -120,6 +132,8 @@ class MujocoSim {
   void setBodyPosition(const std::string& body, const Eigen::Vector3d& position_W);
   /// Sum of the normal contact forces on a geom's contacts [N] (e.g. a wheel).
   double normalContactForce(const std::string& geom) const;
+  /// World position of a site (e.g. "wheel_L_centre"). Throws if absent.
+  Eigen::Vector3d sitePosition(const std::string& site) const;
 
   mjModel_* model() { return m_; }
   mjData_* data() { return d_; }
