@@ -60,6 +60,7 @@ int main(int argc, char** argv) {
     pedi::LocomotionConfig cfg = pedi::LocomotionConfig::tron1();
     cfg.nmpc.limits.object_top_height = part.object_top_m;
     if (const char* e = std::getenv("PEDI_WW")) cfg.nmpc.weights.wheel_pos_xy = std::atof(e);
+    if (const char* e = std::getenv("PEDI_MAXIT")) cfg.nmpc.max_iterations = std::atoi(e);
     if (const char* e = std::getenv("PEDI_SHIFT")) cfg.support_shift_time_s = std::atof(e);
     if (const char* e = std::getenv("PEDI_HOLD")) cfg.support_hold_time_s = std::atof(e);
     const double swing = std::getenv("PEDI_SWING") ? std::atof(std::getenv("PEDI_SWING")) : 0.4;

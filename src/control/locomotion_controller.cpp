@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+
+#include <Eigen/Geometry>
 #include <stdexcept>
 
 #include "pedi/model/trb_index.hpp"
@@ -194,15 +196,22 @@ void LocomotionController::activatePlan() {
 }
 
 void LocomotionController::holdPose(const WbcState& state) {
-  // No plan yet: hold the current torso and wheel positions with the weight shared.
+  // No plan: stand balanced over the wheels where they are (the NMPC's nominal stance, moved
+  // to the measured wheels' midpoint and heading), weight shared.
   if (!mapping_hold_.map(state, x_hold_)) return;
+  const Eigen::VectorXd& xs = nmpc_->stanceState();
+  const Eigen::Vector3d mid_s = 0.5 * (xs.segment<3>(trb::wheelPos(0)) + xs.segment<3>(trb::wheelPos(1)));
+  Eigen::Vector3d mid = 0.5 * (x_hold_.segment<3>(trb::wheelPos(0)) + x_hold_.segment<3>(trb::wheelPos(1)));
+  mid.z() = mid_s.z();
+  const double yaw = x_hold_[trb::kTorsoEuler + 2] - xs[trb::kTorsoEuler + 2];
+  const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();
   wbc_ref_ = WbcReference{};
   wbc_ref_.torso_position =
-      x_hold_.segment<3>(trb::kTorsoPos) - mapping_hold_.torsoPointOffset();
-  wbc_ref_.torso_rotation = rotationFromEulerZyx(x_hold_.segment<3>(trb::kTorsoEuler));
+      mid + Rz * (xs.segment<3>(trb::kTorsoPos) - mid_s) - mapping_hold_.torsoPointOffset();
+  wbc_ref_.torso_rotation = Rz * rotationFromEulerZyx(xs.segment<3>(trb::kTorsoEuler));
   for (int i = 0; i < 2; ++i) {
     WbcWheelReference& w = wbc_ref_.wheels[static_cast<std::size_t>(i)];
-    w.position = x_hold_.segment<3>(trb::wheelPos(i));
+    w.position = mid + Rz * (xs.segment<3>(trb::wheelPos(i)) - mid_s);
     w.force = Eigen::Vector3d(0.0, 0.0, 0.5 * params_.totalMass() * params_.gravity_mps2);
   }
 }

@@ -108,6 +108,7 @@ class LocomotionController {
   void postState(double t, const WbcState& state);
 
   const LocomotionStats& stats() const { return stats_; }
+  /// The plan the WBC evaluates (updated at the next computeTorques() after a hand-over).
   const TrbPlan& activePlan() const { return plans_->front(); }
   const WbcReference& wbcReference() const { return wbc_ref_; }
   const Nmpc& nmpc() const { return *nmpc_; }
