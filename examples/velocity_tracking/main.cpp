@@ -2,15 +2,15 @@
 // simulated Tron1, NMPC + WBC closed in MuJoCo: an in-place spin, a weave around two cones and a
 // fast forward acceleration, as one scripted command profile.
 //
-//   velocity_tracking [--out DIR] [--nmpc-rate HZ] [--rti] [--threaded] [--noise] [--only SEGMENT]
+//   velocity_tracking [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay]
 //
-// Prints the RMSE of forward speed and yaw rate per segment and writes DIR/velocity_tracking.csv
-// and DIR/velocity_tracking.png (desired vs measured, segments shaded) and DIR/path.png.
+// Prints the RMSE of forward speed and yaw rate per segment and writes DIR/velocity_tracking.csv,
+// DIR/velocity_tracking.png (desired vs measured, segments shaded, as Fig. 2) and DIR/path.png.
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <cstring>
+#include <cstdlib>
 #include <string>
 #include <vector>
 
@@ -20,145 +20,189 @@
 
 namespace {
 
-struct Segment {
-  const char* name;
-  double t0, t1;  ///< [s]
-};
-
-/// The scripted command at time t: forward speed [m/s] and yaw rate [rad/s].
-struct Profile {
-  std::vector<Segment> segments;
-  double v(double t) const;
-  double w(double t) const;
-  double end() const { return segments.back().t1; }
-};
-
 double ramp(double t, double t0, double t1) { return std::clamp((t - t0) / (t1 - t0), 0.0, 1.0); }
 
-// Segments: stand, spin (2.5 rad/s), weave (0.8 m/s around two cones 1.6 m apart), accelerate
-// (to 1.6 m/s), stop.
-double Profile::v(double t) const {
-  const Segment& weave = segments[2];
-  const Segment& acc = segments[3];
-  if (t >= weave.t0 && t < weave.t1)
-    return 0.8 * ramp(t, weave.t0, weave.t0 + 0.8) * (1.0 - ramp(t, weave.t1 - 0.8, weave.t1));
-  if (t >= acc.t0 && t < acc.t1)
-    return 1.6 * ramp(t, acc.t0, acc.t0 + 1.2) * (1.0 - ramp(t, acc.t1 - 1.0, acc.t1));
-  return 0.0;
-}
+/// The scripted command: forward speed [m/s] and yaw rate [rad/s] at time t.
+struct Profile {
+  struct Segment {
+    const char* name;
+    double t0, t1;
+  };
+  // stand | spin two full turns (peak 3.0 rad/s) | weave at 0.8 m/s | accelerate to 1.6 m/s | stop
+  std::vector<Segment> segments{{"stand", 0.0, 2.0},      {"spin", 2.0, 7.0},
+                                {"weave", 7.0, 16.6},     {"accelerate", 16.6, 21.6},
+                                {"stop", 21.6, 23.6}};
+  static constexpr double kSpinRate = 4.0 * M_PI / 4.2;  // 2 turns over the 5 s segment's ramps
+  static constexpr double kWeaveSpeed = 0.8, kWeaveHeading = 0.6, kWeavePeriod = 4.0;
+  static constexpr double kTopSpeed = 1.6;
 
-double Profile::w(double t) const {
-  const Segment& spin = segments[1];
-  const Segment& weave = segments[2];
-  if (t >= spin.t0 && t < spin.t1)
-    return 2.5 * ramp(t, spin.t0, spin.t0 + 0.8) * (1.0 - ramp(t, spin.t1 - 0.8, spin.t1));
-  if (t >= weave.t0 + 0.8 && t < weave.t1 - 0.8) {
-    // Slalom: heading swings +-0.6 rad with period 4 s (1.6 m per half period at 0.8 m/s).
-    const double s = t - (weave.t0 + 0.8);
-    return 0.6 * (2.0 * M_PI / 4.0) * std::cos(2.0 * M_PI * s / 4.0 + M_PI / 2.0);
+  double v(double t) const {
+    const Segment& weave = segments[2];
+    const Segment& acc = segments[3];
+    if (t >= weave.t0 && t < weave.t1)
+      return kWeaveSpeed * ramp(t, weave.t0, weave.t0 + 0.8) * (1.0 - ramp(t, weave.t1 - 0.8, weave.t1));
+    if (t >= acc.t0 && t < acc.t1)
+      return kTopSpeed * ramp(t, acc.t0, acc.t0 + 1.2) * (1.0 - ramp(t, acc.t1 - 1.0, acc.t1));
+    return 0.0;
   }
-  return 0.0;
+  double w(double t) const {
+    const Segment& spin = segments[1];
+    const Segment& weave = segments[2];
+    if (t >= spin.t0 && t < spin.t1)
+      return kSpinRate * ramp(t, spin.t0, spin.t0 + 0.8) * (1.0 - ramp(t, spin.t1 - 0.8, spin.t1));
+    // Slalom: heading psi(s) = 0.6 sin(2 pi s / 4) r(s) over two periods, r ramping in over the
+    // first and out over the last second so that the yaw rate starts and ends at zero.
+    const double s = t - (weave.t0 + 0.8), S = 2.0 * kWeavePeriod;
+    if (s >= 0.0 && s < S) {
+      const double om = 2.0 * M_PI / kWeavePeriod;
+      const double u0 = std::clamp(s, 0.0, 1.0), u1 = std::clamp(S - s, 0.0, 1.0);
+      const double r = (3 * u0 * u0 - 2 * u0 * u0 * u0) * (3 * u1 * u1 - 2 * u1 * u1 * u1);
+      const double dr = (s < 1.0 ? 6 * u0 - 6 * u0 * u0 : 0.0) - (S - s < 1.0 ? 6 * u1 - 6 * u1 * u1 : 0.0);
+      return kWeaveHeading * (om * std::cos(om * s) * r + std::sin(om * s) * dr);
+    }
+    return 0.0;
+  }
+  double end() const { return segments.back().t1; }
+  int segmentAt(double t) const {
+    for (std::size_t i = 0; i < segments.size(); ++i)
+      if (t >= segments[i].t0 && t < segments[i].t1) return static_cast<int>(i);
+    return -1;
+  }
+};
+
+/// The commanded weave path from the weave's start (origin, heading 0), and the two cones: the
+/// first where the path is furthest left, the second where it is back on its start line, both
+/// on the line halfway between.
+void weaveCones(const Profile& p, Eigen::Vector3d& c1, Eigen::Vector3d& c2) {
+  const double dt = 1e-3, t0 = p.segments[2].t0, s1 = 0.8 + 0.5 * Profile::kWeavePeriod,
+               s2 = 0.8 + Profile::kWeavePeriod;
+  double x = 0, y = 0, yaw = 0, ymax = 0;
+  Eigen::Vector2d a, b;
+  for (double t = t0; t < t0 + s2 + 1e-9; t += dt) {
+    if (std::abs(t - (t0 + s1)) < 0.5 * dt) a = {x, y};
+    x += dt * p.v(t) * std::cos(yaw);
+    y += dt * p.v(t) * std::sin(yaw);
+    yaw += dt * p.w(t);
+    ymax = std::max(ymax, y);
+  }
+  b = {x, y};
+  c1 = Eigen::Vector3d(a.x(), 0.5 * ymax, 0.2);
+  c2 = Eigen::Vector3d(b.x(), 0.5 * ymax, 0.2);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  std::string out_dir = "out/velocity_tracking", only;
+  std::string out_dir = "out/velocity_tracking";
   pedi::LocomotionConfig cfg = pedi::LocomotionConfig::tron1();
-  pedi::sim::MujocoSimConfig sim_cfg;
   pedi::sim::ClosedLoopConfig loop_cfg;
-  bool threaded = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--nmpc-rate" && i + 1 < argc) cfg.nmpc_rate_hz = std::atof(argv[++i]);
     else if (a == "--rti") cfg.use_rti = true;
-    else if (a == "--threaded") threaded = true;
-    else if (a == "--noise") sim_cfg.noise = pedi::sim::SensorNoise::tron1();
-    else if (a == "--only" && i + 1 < argc) only = argv[++i];
+    else if (a == "--planner-thread") loop_cfg.planner_thread = true;
+    else if (a == "--measured-delay") loop_cfg.delay_from_solve_time = true;
     else {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--nmpc-rate HZ] [--rti] [--threaded] [--noise] [--only SEGMENT]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay]\n", argv[0]);
       return 2;
     }
   }
-  (void)threaded;
   const auto robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
   const pedi::TrbParams params = pedi::rbd::trbParams(robot);
-  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_flat.xml"), robot, sim_cfg);
-  Eigen::VectorXd q0 = robot.neutralConfiguration();
-  q0[2] = 0.77982 + cfg.wbc.wheel_radius_m + 0.001;
-  sim.reset(q0);
+  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_cones.xml"), robot);
+  sim.reset(pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
+  const Profile prof;
+  Eigen::Vector3d cone1, cone2;  // on the commanded path from the weave's start
+  weaveCones(prof, cone1, cone2);
+  bool cones_placed = false;
   pedi::LocomotionController ctrl(robot, params, cfg);
   pedi::sim::ClosedLoopRunner loop(sim, ctrl, loop_cfg);
 
-  Profile prof;
-  prof.segments = {{"stand", 0.0, 2.0}, {"spin", 2.0, 7.0}, {"weave", 7.0, 17.0},
-                   {"accelerate", 17.0, 22.0}, {"stop", 22.0, 24.0}};
-  if (!only.empty()) {
-    for (auto& s : prof.segments) if (only != s.name && std::strcmp(s.name, "stand")) s.t0 = s.t1 = -1;
-  }
+  std::printf("velocity_tracking: spin %.1f rad/s, weave %.1f m/s around two cones %.2f m apart, accelerate to %.1f m/s\n",
+              Profile::kSpinRate, Profile::kWeaveSpeed, (cone2 - cone1).norm(), Profile::kTopSpeed);
+  std::printf("NMPC %.0f Hz (%s%s), WBC 800 Hz, state 1 kHz, physics %.2f ms\n", cfg.nmpc_rate_hz,
+              cfg.use_rti ? "real-time iterations" : "warm-started solves",
+              loop_cfg.planner_thread ? ", own thread" : "", 1e3 * sim.physicsDt());
   pedi::sim::CsvLog log(out_dir + "/velocity_tracking.csv",
-                        {"t", "v_des", "v", "w_des", "w", "x", "y", "z", "roll", "pitch", "yaw",
-                         "nmpc_iterations", "nmpc_ms", "nmpc_status", "wbc_status", "tau_max"});
+                        {"t", "segment", "v_des", "v", "w_des", "w", "x", "y", "z", "pitch", "yaw",
+                         "nmpc_iterations", "nmpc_ms", "nmpc_ok", "wbc_ok"});
   const double T = prof.end();
-  int log_every = static_cast<int>(std::round(0.01 / sim.physicsDt()));
-  long n = 0;
-  double next_progress = 0.0;
-  std::vector<double> se_v(prof.segments.size(), 0.0), se_w(prof.segments.size(), 0.0);
-  std::vector<long> cnt(prof.segments.size(), 0);
-  bool fell = false;
+  const int log_every = static_cast<int>(std::lround(0.01 / sim.physicsDt()));
+  const std::size_t nseg = prof.segments.size();
+  std::vector<double> se_v(nseg, 0.0), se_w(nseg, 0.0), peak_v(nseg, 0.0), peak_w(nseg, 0.0);
+  std::vector<long> cnt(nseg, 0);
+  double t_fell = -1.0, next_progress = 0.0;
   Eigen::VectorXd q(robot.nq()), v(robot.nv());
+  long n = 0;
   loop.run(T, [&] {
     const double t = loop.time();
     pedi::LocomotionCommand cmd;
     cmd.forward_speed_mps = prof.v(t);
     cmd.yaw_rate_radps = prof.w(t);
     ctrl.setCommand(cmd);
+    if (!cones_placed && t >= prof.segments[2].t0) {
+      // Where the robot starts the weave: the cones go on its commanded path from there.
+      sim.trueState(q, v);
+      const pedi::sim::TorsoMotion m0 = pedi::sim::torsoMotion(q, v);
+      const Eigen::AngleAxisd Rz(m0.rpy.z(), Eigen::Vector3d::UnitZ());
+      const Eigen::Vector3d p0(q[0], q[1], 0.0);
+      cone1 = p0 + Rz * cone1;
+      cone2 = p0 + Rz * cone2;
+      sim.setGeomPosition("cone_1", cone1);
+      sim.setGeomPosition("cone_2", cone2);
+      cones_placed = true;
+    }
     if (++n % log_every) return;
     sim.trueState(q, v);
-    const Eigen::Quaterniond quat(q[3], q[4], q[5], q[6]);
-    const Eigen::Matrix3d R = quat.toRotationMatrix();
-    const Eigen::Vector3d rpy = pedi::eulerZyxFromRotation(R);
-    const Eigen::Vector3d heading(std::cos(rpy.z()), std::sin(rpy.z()), 0.0);
-    const double fwd = v.head<3>().dot(heading);
-    const Eigen::Vector3d omega_W = R * v.segment<3>(3);
+    const pedi::sim::TorsoMotion m = pedi::sim::torsoMotion(q, v);
     const auto& st = ctrl.stats();
-    log.row({t, prof.v(t), fwd, prof.w(t), omega_W.z(), q[0], q[1], q[2], rpy.x(), rpy.y(), rpy.z(),
-             double(st.last_nmpc_iterations), 1e3 * st.last_nmpc_solve_time_s,
-             double(static_cast<int>(st.last_nmpc_status)),
-             double(static_cast<int>(loop.lastWbcCommand().status)),
-             loop.lastWbcCommand().tau.cwiseAbs().maxCoeff()});
-    for (std::size_t s = 0; s < prof.segments.size(); ++s) {
-      if (t >= prof.segments[s].t0 && t < prof.segments[s].t1) {
-        se_v[s] += std::pow(fwd - prof.v(t), 2);
-        se_w[s] += std::pow(omega_W.z() - prof.w(t), 2);
-        ++cnt[s];
-      }
+    const int seg = prof.segmentAt(t);
+    log.row({t, double(seg), prof.v(t), m.forward_speed_mps, prof.w(t), m.omega_W.z(), q[0], q[1], q[2],
+             m.rpy.y(), m.rpy.z(), double(st.last_nmpc_iterations), 1e3 * st.last_nmpc_solve_time_s,
+             st.last_nmpc_status == pedi::NmpcStatus::Solved ? 1.0 : 0.0,
+             loop.lastWbcCommand().status == pedi::WbcStatus::Ok ? 1.0 : 0.0});
+    if (seg >= 0) {
+      se_v[seg] += std::pow(m.forward_speed_mps - prof.v(t), 2);
+      se_w[seg] += std::pow(m.omega_W.z() - prof.w(t), 2);
+      peak_v[seg] = std::max(peak_v[seg], std::abs(m.forward_speed_mps));
+      peak_w[seg] = std::max(peak_w[seg], std::abs(m.omega_W.z()));
+      ++cnt[seg];
     }
-    if (q[2] < 0.5 && !fell) {
-      fell = true;
-      std::printf("  FELL at t = %.2f s (base height %.3f m)\n", t, q[2]);
+    if (q[2] < 0.5 && t_fell < 0.0) {
+      t_fell = t;
+      std::printf("  FELL at t = %.2f s\n", t);
     }
     if (t >= next_progress) {
-      std::printf("  t = %5.1f / %.0f s  v %.2f (%.2f) m/s  w %.2f (%.2f) rad/s  z %.3f  nmpc %d it %.2f ms  %s\n", t, T,
-                  fwd, prof.v(t), omega_W.z(), prof.w(t), q[2], st.last_nmpc_iterations,
-                  1e3 * st.last_nmpc_solve_time_s, pedi::toString(st.last_nmpc_status));
+      std::printf("  t %5.1f / %.1f s  [%-10s] v %5.2f (cmd %5.2f) m/s  yaw rate %5.2f (cmd %5.2f) rad/s\n", t, T,
+                  seg >= 0 ? prof.segments[seg].name : "", m.forward_speed_mps, prof.v(t), m.omega_W.z(), prof.w(t));
       std::fflush(stdout);
-      next_progress += 1.0;
+      next_progress += 2.0;
     }
   });
+  log.flush();
   const auto& st = ctrl.stats();
-  std::printf("\nvelocity_tracking: %.0f s simulated, NMPC %.0f Hz, %ld solves (%ld failed), WBC %ld ticks (%ld failed)\n",
-              T, cfg.nmpc_rate_hz, st.nmpc_solves, st.nmpc_failures, st.wbc_ticks, st.wbc_failures);
-  std::printf("%-12s %16s %18s\n", "segment", "RMSE v [m/s]", "RMSE yaw [rad/s]");
-  for (std::size_t s = 0; s < prof.segments.size(); ++s) {
+  std::printf("\nNMPC %ld solves (%ld not used), WBC %ld ticks (%ld on the fallback)\n", st.nmpc_solves,
+              st.nmpc_failures, st.wbc_ticks, st.wbc_failures);
+  std::printf("%-11s %14s %16s %14s %16s\n", "segment", "RMSE v [m/s]", "RMSE yaw [rad/s]",
+              "peak |v| [m/s]", "peak |yaw| [r/s]");
+  for (std::size_t s = 0; s < nseg; ++s) {
     if (!cnt[s]) continue;
-    std::printf("%-12s %16.3f %18.3f\n", prof.segments[s].name, std::sqrt(se_v[s] / cnt[s]),
-                std::sqrt(se_w[s] / cnt[s]));
+    std::printf("%-11s %14.3f %16.3f %14.2f %16.2f\n", prof.segments[s].name, std::sqrt(se_v[s] / cnt[s]),
+                std::sqrt(se_w[s] / cnt[s]), peak_v[s], peak_w[s]);
   }
-  const auto& tm = loop.timing();
-  std::printf("wall: physics %.2f s, state %.2f s, WBC %.2f s, NMPC %.2f s -> real-time factor %.1f\n",
-              tm.physics_s, tm.state_s, tm.wbc_s, tm.nmpc_s, T / tm.total());
-  std::printf("%s\n", fell ? "result: FELL" : "result: stayed up");
-  return fell ? 1 : 0;
+  std::printf("asked for: spin >= 2 rad/s (reached %.2f), forward >= 1.5 m/s (reached %.2f)\n", peak_w[1],
+              peak_v[3]);
+  const pedi::sim::ClosedLoopTiming& tm = loop.timing();
+  std::printf("wall time: physics %.2f s, WBC %.2f s, NMPC %.2f s; real-time factor %.1f\n", tm.physics_s,
+              tm.wbc_s, tm.nmpc_s, T / tm.total());
+  char args[512];
+  std::snprintf(args, sizeof(args), "%s %s %.4f %.4f %.4f %.4f", log.path().c_str(), out_dir.c_str(), cone1.x(),
+                cone1.y(), cone2.x(), cone2.y());
+  if (pedi::sim::runPlotScript(std::string(PEDI_SOURCE_DIR) + "/examples/velocity_tracking/plot_velocity_tracking.py",
+                               args))
+    std::printf("plots: %s/velocity_tracking.png, %s/path.png\n", out_dir.c_str(), out_dir.c_str());
+  std::printf("CSV log: %s\n", log.path().c_str());
+  std::printf("result: %s\n", t_fell < 0.0 ? "stayed up through every segment" : "FELL");
+  return t_fell < 0.0 ? 0 : 1;
 }

@@ -25,6 +25,11 @@ ClosedLoopRunner::ClosedLoopRunner(MujocoSim& sim, LocomotionController& control
   state_.v = Eigen::VectorXd::Zero(6 + nj);
   joint_cmd_ = JointCommand::zero(nj);
   restart();
+  if (cfg_.planner_thread) ctrl_.startPlannerThread();
+}
+
+ClosedLoopRunner::~ClosedLoopRunner() {
+  if (cfg_.planner_thread) ctrl_.stopPlannerThread();
 }
 
 void ClosedLoopRunner::restart() {
@@ -33,6 +38,7 @@ void ClosedLoopRunner::restart() {
   next_state_ = next_wbc_ = next_nmpc_ = t_start_;
   activate_at_ = -1.0;
   sim_.trueState(state_.q, state_.v);
+  wall_start_ = Clock::now();
 }
 
 void ClosedLoopRunner::step() {
@@ -47,7 +53,10 @@ void ClosedLoopRunner::step() {
     ctrl_.activatePlan();
     activate_at_ = -1.0;
   }
-  if (t >= next_nmpc_ - half) {
+  if (cfg_.planner_thread && t >= next_nmpc_ - half) {
+    ctrl_.postState(t, state_);
+    next_nmpc_ = t_start_ + static_cast<double>(++nmpc_ticks_) / ctrl_.config().nmpc_rate_hz;
+  } else if (t >= next_nmpc_ - half) {
     if (activate_at_ >= 0.0) ctrl_.activatePlan();  // a delay longer than the NMPC period
     const auto t0 = Clock::now();
     ctrl_.solveNmpc(t, state_);
@@ -71,6 +80,12 @@ void ClosedLoopRunner::step() {
   const auto t0 = Clock::now();
   sim_.step();
   timing_.physics_s += since(t0);
+  if (cfg_.planner_thread) {  // keep simulated time on the wall clock
+    const auto due = wall_start_ + std::chrono::duration_cast<Clock::duration>(
+                                       std::chrono::duration<double>(sim_.time() - t_start_));
+    while (Clock::now() < due) {
+    }
+  }
 }
 
 void ClosedLoopRunner::run(double seconds, const std::function<void()>& each_step) {

@@ -267,6 +267,13 @@ double MujocoSim::normalContactForce(const std::string& geom) const {
 }  // namespace pedi::sim
 
 namespace pedi::sim {
+void MujocoSim::setGeomPosition(const std::string& geom, const Eigen::Vector3d& p) {
+  const int id = mj_name2id(m_, mjOBJ_GEOM, geom.c_str());
+  if (id < 0) throw std::invalid_argument("MujocoSim: no geom '" + geom + "'");
+  for (int i = 0; i < 3; ++i) m_->geom_pos[3 * id + i] = p[i];
+  mj_forward(m_, d_);
+}
+
 Eigen::Vector3d MujocoSim::sitePosition(const std::string& site) const {
   const int id = mj_name2id(m_, mjOBJ_SITE, site.c_str());
   if (id < 0) throw std::invalid_argument("MujocoSim: no site '" + site + "'");

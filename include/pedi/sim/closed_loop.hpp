@@ -10,6 +10,7 @@
 // about one warm solve on the reference machine, so that a run is deterministic), or, with
 // delay_from_solve_time, after the solve's measured wall time (realistic, not reproducible).
 #include <Eigen/Core>
+#include <chrono>
 #include <functional>
 #include <string>
 #include <vector>
@@ -24,6 +25,10 @@ struct ClosedLoopConfig {
   double wbc_rate_hz = 800.0;
   double nmpc_delay_s = 0.002;
   bool delay_from_solve_time = false;
+  /// The NMPC on the controller's planner thread (startPlannerThread): the runner posts the
+  /// state at the NMPC rate and the WBC uses whatever plan has arrived. The simulation is then
+  /// paced to the wall clock, so a plan is as late as its solve was (not reproducible).
+  bool planner_thread = false;
 };
 
 /// Where the time of a run went (wall seconds).
@@ -37,6 +42,10 @@ class ClosedLoopRunner {
   /// Both must outlive the runner. The NMPC rate is the controller's (config().nmpc_rate_hz).
   ClosedLoopRunner(MujocoSim& sim, LocomotionController& controller,
                    const ClosedLoopConfig& config = {});
+  /// Stops the controller's planner thread when this runner started it.
+  ~ClosedLoopRunner();
+  ClosedLoopRunner(const ClosedLoopRunner&) = delete;
+  ClosedLoopRunner& operator=(const ClosedLoopRunner&) = delete;
 
   /// Restarts the schedule at the simulator's current time (call after MujocoSim::reset).
   void restart();
@@ -66,6 +75,7 @@ class ClosedLoopRunner {
   long state_ticks_ = 0, wbc_ticks_ = 0, nmpc_ticks_ = 0;
   double t_start_ = 0.0;
   ClosedLoopTiming timing_;
+  std::chrono::steady_clock::time_point wall_start_;
 };
 
 /// A CSV log: one header, rows of numbers. Rows are written as they come.
