@@ -3,7 +3,7 @@
 // back to the two-wheel stance. Part 2 in the desk scene: the right wheel steps onto the 2 cm
 // object and back down.
 //
-//   stepping [--out DIR] [--offset M]
+//   stepping [--out DIR] [--offset M] [--swing S] [--rti]
 //
 // Prints per step the swing wheel's clearance, the landing error of the track width and the
 // torso's height drop; writes DIR/stepping_{flat,object}.csv and .png.
@@ -40,12 +40,16 @@ struct Part {
 int main(int argc, char** argv) {
   std::string out_dir = "out/stepping";
   double offset = 0.10;
+  bool rti = false;
+  double swing = 0.3;  // [s]; single support is unstable for a point contact: keep it short
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
     else if (a == "--offset" && i + 1 < argc) offset = std::atof(argv[++i]);
+    else if (a == "--rti") rti = true;
+    else if (a == "--swing" && i + 1 < argc) swing = std::atof(argv[++i]);
     else {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--offset M]\n", argv[0]);
+      std::fprintf(stderr, "usage: %s [--out DIR] [--offset M] [--swing S] [--rti]\n", argv[0]);
       return 2;
     }
   }
@@ -59,11 +63,7 @@ int main(int argc, char** argv) {
   for (const Part& part : parts) {
     pedi::LocomotionConfig cfg = pedi::LocomotionConfig::tron1();
     cfg.nmpc.limits.object_top_height = part.object_top_m;
-    if (const char* e = std::getenv("PEDI_WW")) cfg.nmpc.weights.wheel_pos_xy = std::atof(e);
-    if (const char* e = std::getenv("PEDI_MAXIT")) cfg.nmpc.max_iterations = std::atoi(e);
-    if (const char* e = std::getenv("PEDI_SHIFT")) cfg.support_shift_time_s = std::atof(e);
-    if (const char* e = std::getenv("PEDI_HOLD")) cfg.support_hold_time_s = std::atof(e);
-    const double swing = std::getenv("PEDI_SWING") ? std::atof(std::getenv("PEDI_SWING")) : 0.4;
+    cfg.use_rti = rti;
     pedi::sim::MujocoSim sim(pedi::sim::sceneFile(part.scene), robot);
     if (part.landing == pedi::ContactMode::Object)
       sim.setBodyPosition("object", Eigen::Vector3d(0.0, -0.30, 0.01));  // beside the right wheel
@@ -98,17 +98,6 @@ int main(int argc, char** argv) {
       cmd.step.lateral_offset_m = phases[ph].offset;
       cmd.step.landing_mode = phases[ph].landing;
       ctrl.setCommand(cmd);
-      if (std::getenv("PEDI_DEBUG2") && n % 200 == 0 && t > 1.5 && t < 3.7) {
-        const auto& r = ctrl.nmpcReference();
-        const auto& sol = ctrl.nmpc().solution();
-        std::printf("   t %.2f ref y0 %.3f y10 %.3f y24 %.3f | plan y0 %.3f y10 %.3f y24 %.3f | x0 y %.3f wl %.3f wr %.3f | ref wl %.3f wr %.3f sched %d%d..%d%d\n", t,
-                    r.x[0][1], r.x[10][1], r.x[24][1], sol.x[0][1], sol.x[10][1], sol.x[24][1],
-                    ctrl.lastTrbState()[1], ctrl.lastTrbState()[7], ctrl.lastTrbState()[11], r.x[10][7], r.x[10][11],
-                    int(ctrl.nmpcSchedule()[0].wheel[0]), int(ctrl.nmpcSchedule()[0].wheel[1]),int(ctrl.nmpcSchedule()[24].wheel[0]), int(ctrl.nmpcSchedule()[24].wheel[1]));
-      }
-      if (std::getenv("PEDI_DEBUG") && n % 40 == 0)
-        std::printf("   t %.3f nmpc %s it %d msg %s pr %.2e\n", t, pedi::toString(ctrl.nmpc().solution().status),
-                    ctrl.nmpc().solution().stats.iterations, ctrl.nmpc().solution().message, ctrl.nmpc().solution().stats.primal_residual);
       if (++n % 20) return;  // 200 Hz
       sim.trueState(q, v);
       const Eigen::Vector3d pw = sim.sitePosition(site[w]), ps = sim.sitePosition(site[1 - w]);

@@ -106,13 +106,13 @@ TEST(ClosedLoop, LateralStepLandsAndReturnsToTwoWheelStance) {
     LocomotionCommand c;
     c.step.wheel = 0;
     c.step.lift_time_s = 2.0;
-    c.step.touchdown_time_s = 2.4;
+    c.step.touchdown_time_s = 2.3;
     c.step.lateral_offset_m = offset;
     r.ctrl->setCommand(c);
     const double zl = r.sim->sitePosition("wheel_L_centre").z();
     if (t < 1.9) z_before = r.q[2];
     if (t > 1.9) drop = std::max(drop, z_before - r.q[2]);
-    if (t > 2.15 && t < 2.25) min_left_z_swing = std::min(min_left_z_swing, zl);
+    if (t > 2.12 && t < 2.18) min_left_z_swing = std::min(min_left_z_swing, zl);
     max_left_z = std::max(max_left_z, zl);
   });
   const double track = (r.sim->sitePosition("wheel_L_centre") - r.sim->sitePosition("wheel_R_centre")).y();
