@@ -1,6 +1,7 @@
 // Real-time factor of the closed loop: the simulated Tron1 drives a circle (0.5 m/s, 0.5 rad/s)
 // under the locomotion controller, one thread, physics at 4 kHz, state 1 kHz, WBC 800 Hz, NMPC
-// at 100 Hz or 175 Hz (the paper's rate). One iteration simulates 0.5 s, continuing the same run.
+// at 100 Hz or 175 Hz (the paper's rate), warm-started full solves or real-time iterations. One
+// iteration simulates 0.5 s, continuing the same run.
 // Counters: rtf (simulated seconds per wall second, the headline) and the share of the wall time
 // spent in MuJoCo, the state read-out, the WBC (with its rigid-body update) and the NMPC. The
 // baseline row runs the same loop with the NMPC on the Ipopt back end (exact Hessian, same OCP).
@@ -21,9 +22,10 @@ struct Loop {
   std::unique_ptr<pedi::LocomotionController> ctrl;
   std::unique_ptr<pedi::sim::ClosedLoopRunner> loop;
 
-  Loop(double nmpc_rate_hz, pedi::ocp::SolverBackend backend) {
+  Loop(double nmpc_rate_hz, pedi::ocp::SolverBackend backend, bool rti) {
     pedi::LocomotionConfig cfg = pedi::LocomotionConfig::tron1();
     cfg.nmpc_rate_hz = nmpc_rate_hz;
+    cfg.use_rti = rti;
     cfg.nmpc.backend = backend;
     sim = std::make_unique<pedi::sim::MujocoSim>(pedi::sim::sceneFile("scene_flat.xml"), robot);
     sim->reset(pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
@@ -38,8 +40,9 @@ struct Loop {
   }
 };
 
-void run(benchmark::State& state, double rate_hz, pedi::ocp::SolverBackend backend, double chunk_s) {
-  Loop l(rate_hz, backend);
+void run(benchmark::State& state, double rate_hz, pedi::ocp::SolverBackend backend, bool rti,
+         double chunk_s) {
+  Loop l(rate_hz, backend, rti);
   const pedi::sim::ClosedLoopTiming t0 = l.loop->timing();
   double simulated = 0.0;
   for (auto _ : state) {
@@ -59,16 +62,21 @@ void run(benchmark::State& state, double rate_hz, pedi::ocp::SolverBackend backe
   state.counters["nmpc_not_used"] = static_cast<double>(l.ctrl->stats().nmpc_failures);
 }
 
-void BM_ClosedLoop_Nmpc100Hz(benchmark::State& s) { run(s, 100.0, pedi::ocp::SolverBackend::RiccatiIpm, 0.5); }
-void BM_ClosedLoop_Nmpc175Hz(benchmark::State& s) { run(s, 175.0, pedi::ocp::SolverBackend::RiccatiIpm, 0.5); }
-void BM_ClosedLoop_Nmpc100Hz_IpoptBaseline(benchmark::State& s) {
-  run(s, 100.0, pedi::ocp::SolverBackend::Ipopt, 0.1);
+using pedi::ocp::SolverBackend;
+void BM_ClosedLoop_Solve100Hz(benchmark::State& s) { run(s, 100.0, SolverBackend::RiccatiIpm, false, 0.5); }
+void BM_ClosedLoop_Solve175Hz(benchmark::State& s) { run(s, 175.0, SolverBackend::RiccatiIpm, false, 0.5); }
+void BM_ClosedLoop_Rti100Hz(benchmark::State& s) { run(s, 100.0, SolverBackend::RiccatiIpm, true, 0.5); }
+void BM_ClosedLoop_Rti175Hz(benchmark::State& s) { run(s, 175.0, SolverBackend::RiccatiIpm, true, 0.5); }
+void BM_ClosedLoop_Solve100Hz_IpoptBaseline(benchmark::State& s) {
+  run(s, 100.0, SolverBackend::Ipopt, false, 0.1);
 }
 
 }  // namespace
 
-BENCHMARK(BM_ClosedLoop_Nmpc100Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_ClosedLoop_Nmpc175Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_ClosedLoop_Nmpc100Hz_IpoptBaseline)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_ClosedLoop_Solve100Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_ClosedLoop_Solve175Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_ClosedLoop_Rti100Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_ClosedLoop_Rti175Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
+BENCHMARK(BM_ClosedLoop_Solve100Hz_IpoptBaseline)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 
 PEDI_BENCHMARK_MAIN();
