@@ -194,8 +194,11 @@ int main(int argc, char** argv) {
   std::printf("asked for: spin >= 2 rad/s (reached %.2f), forward >= 1.5 m/s (reached %.2f)\n", peak_w[1],
               peak_v[3]);
   const pedi::sim::ClosedLoopTiming& tm = loop.timing();
-  std::printf("wall time: physics %.2f s, WBC %.2f s, NMPC %.2f s; real-time factor %.1f\n", tm.physics_s,
-              tm.wbc_s, tm.nmpc_s, T / tm.total());
+  if (loop_cfg.planner_thread)
+    std::printf("wall time: paced to the wall clock, the NMPC on its own thread\n");
+  else
+    std::printf("wall time: physics %.2f s, WBC %.2f s, NMPC %.2f s; real-time factor %.1f\n", tm.physics_s,
+                tm.wbc_s, tm.nmpc_s, T / tm.total());
   char args[512];
   std::snprintf(args, sizeof(args), "%s %s %.4f %.4f %.4f %.4f", log.path().c_str(), out_dir.c_str(), cone1.x(),
                 cone1.y(), cone2.x(), cone2.y());
