@@ -17,7 +17,8 @@
 namespace {
 
 struct Loop {
-  pedi::rbd::RobotModel robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
+  pedi::rbd::RobotModel robot =
+      pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
   std::unique_ptr<pedi::sim::MujocoSim> sim;
   std::unique_ptr<pedi::LocomotionController> ctrl;
   std::unique_ptr<pedi::sim::ClosedLoopRunner> loop;
@@ -28,7 +29,8 @@ struct Loop {
     cfg.use_rti = rti;
     cfg.nmpc.backend = backend;
     sim = std::make_unique<pedi::sim::MujocoSim>(pedi::sim::sceneFile("scene_flat.xml"), robot);
-    sim->reset(pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
+    sim->reset(
+        pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
     ctrl = std::make_unique<pedi::LocomotionController>(robot, pedi::rbd::trbParams(robot), cfg);
     loop = std::make_unique<pedi::sim::ClosedLoopRunner>(*sim, *ctrl);
     loop->run(1.0);  // stand up to speed before timing
@@ -63,10 +65,18 @@ void run(benchmark::State& state, double rate_hz, pedi::ocp::SolverBackend backe
 }
 
 using pedi::ocp::SolverBackend;
-void BM_ClosedLoop_Solve100Hz(benchmark::State& s) { run(s, 100.0, SolverBackend::RiccatiIpm, false, 0.5); }
-void BM_ClosedLoop_Solve175Hz(benchmark::State& s) { run(s, 175.0, SolverBackend::RiccatiIpm, false, 0.5); }
-void BM_ClosedLoop_Rti100Hz(benchmark::State& s) { run(s, 100.0, SolverBackend::RiccatiIpm, true, 0.5); }
-void BM_ClosedLoop_Rti175Hz(benchmark::State& s) { run(s, 175.0, SolverBackend::RiccatiIpm, true, 0.5); }
+void BM_ClosedLoop_Solve100Hz(benchmark::State& s) {
+  run(s, 100.0, SolverBackend::RiccatiIpm, false, 0.5);
+}
+void BM_ClosedLoop_Solve175Hz(benchmark::State& s) {
+  run(s, 175.0, SolverBackend::RiccatiIpm, false, 0.5);
+}
+void BM_ClosedLoop_Rti100Hz(benchmark::State& s) {
+  run(s, 100.0, SolverBackend::RiccatiIpm, true, 0.5);
+}
+void BM_ClosedLoop_Rti175Hz(benchmark::State& s) {
+  run(s, 175.0, SolverBackend::RiccatiIpm, true, 0.5);
+}
 void BM_ClosedLoop_Solve100Hz_IpoptBaseline(benchmark::State& s) {
   run(s, 100.0, SolverBackend::Ipopt, false, 0.1);
 }
@@ -77,6 +87,9 @@ BENCHMARK(BM_ClosedLoop_Solve100Hz)->Unit(benchmark::kMillisecond)->UseRealTime(
 BENCHMARK(BM_ClosedLoop_Solve175Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_ClosedLoop_Rti100Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
 BENCHMARK(BM_ClosedLoop_Rti175Hz)->Unit(benchmark::kMillisecond)->UseRealTime()->MinTime(3.0);
-BENCHMARK(BM_ClosedLoop_Solve100Hz_IpoptBaseline)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_ClosedLoop_Solve100Hz_IpoptBaseline)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime()
+    ->Iterations(5);
 
 PEDI_BENCHMARK_MAIN();

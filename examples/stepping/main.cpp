@@ -44,10 +44,14 @@ int main(int argc, char** argv) {
   double swing = 0.3;  // [s]; single support is unstable for a point contact: keep it short
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
-    else if (a == "--offset" && i + 1 < argc) offset = std::atof(argv[++i]);
-    else if (a == "--rti") rti = true;
-    else if (a == "--swing" && i + 1 < argc) swing = std::atof(argv[++i]);
+    if (a == "--out" && i + 1 < argc)
+      out_dir = argv[++i];
+    else if (a == "--offset" && i + 1 < argc)
+      offset = std::atof(argv[++i]);
+    else if (a == "--rti")
+      rti = true;
+    else if (a == "--swing" && i + 1 < argc)
+      swing = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s [--out DIR] [--offset M] [--swing S] [--rti]\n", argv[0]);
       return 2;
@@ -67,19 +71,23 @@ int main(int argc, char** argv) {
     pedi::sim::MujocoSim sim(pedi::sim::sceneFile(part.scene), robot);
     if (part.landing == pedi::ContactMode::Object)
       sim.setBodyPosition("object", Eigen::Vector3d(0.0, -0.30, 0.01));  // beside the right wheel
-    sim.reset(pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
+    sim.reset(
+        pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
     pedi::LocomotionController ctrl(robot, params, cfg);
     pedi::sim::ClosedLoopRunner loop(sim, ctrl);
     const char* site[2] = {"wheel_L_centre", "wheel_R_centre"};
     const int w = part.wheel;
     // Out at 3.0-3.6 s, back at 7.0-7.6 s, then stand until 10 s (the COM moves over the stance
     // wheel for 1.5 s before each lift-off, and back over 1.5 s after touchdown).
-    struct Phase { double lift, touchdown, offset; pedi::ContactMode landing; };
+    struct Phase {
+      double lift, touchdown, offset;
+      pedi::ContactMode landing;
+    };
     const Phase phases[2] = {{3.0, 3.0 + swing, part.offset_m, part.landing},
                              {7.0, 7.0 + swing, 0.0, pedi::ContactMode::Ground}};
     pedi::sim::CsvLog log(out_dir + "/stepping_" + part.name + ".csv",
-                          {"t", "swing_z", "stance_z", "track", "base_z", "roll", "swing_load", "stance_load",
-                           "swing_flag"});
+                          {"t", "swing_z", "stance_z", "track", "base_z", "roll", "swing_load",
+                           "stance_load", "swing_flag"});
     Eigen::VectorXd q(robot.nq()), v(robot.nv());
     const double track0 = (sim.sitePosition(site[0]) - sim.sitePosition(site[1])).y();
     StepResult res[2];
@@ -87,7 +95,8 @@ int main(int argc, char** argv) {
     bool fell = false;
     long n = 0;
     std::printf("stepping (%s): wheel %s, offset %+.2f m%s\n", part.name, w == 0 ? "left" : "right",
-                part.offset_m, part.landing == pedi::ContactMode::Object ? ", onto the 2 cm object" : "");
+                part.offset_m,
+                part.landing == pedi::ContactMode::Object ? ", onto the 2 cm object" : "");
     loop.run(10.0, [&] {
       const double t = loop.time();
       pedi::LocomotionCommand cmd;
@@ -102,12 +111,14 @@ int main(int argc, char** argv) {
       sim.trueState(q, v);
       const Eigen::Vector3d pw = sim.sitePosition(site[w]), ps = sim.sitePosition(site[1 - w]);
       const double track = (sim.sitePosition(site[0]) - sim.sitePosition(site[1])).y();
-      const double load_sw = sim.normalContactForce(w == 0 ? "wheel_L_collision" : "wheel_R_collision");
-      const double load_st = sim.normalContactForce(w == 0 ? "wheel_R_collision" : "wheel_L_collision");
+      const double load_sw =
+          sim.normalContactForce(w == 0 ? "wheel_L_collision" : "wheel_R_collision");
+      const double load_st =
+          sim.normalContactForce(w == 0 ? "wheel_R_collision" : "wheel_L_collision");
       const Phase& P = phases[ph];
       const bool swing = t >= P.lift && t < P.touchdown;
-      log.row({t, pw.z(), ps.z(), track, q[2], pedi::sim::torsoMotion(q, v).rpy.x(), load_sw, load_st,
-               swing ? 1.0 : 0.0});
+      log.row({t, pw.z(), ps.z(), track, q[2], pedi::sim::torsoMotion(q, v).rpy.x(), load_sw,
+               load_st, swing ? 1.0 : 0.0});
       StepResult& r = res[ph];
       if (t < P.lift - 0.5) {
         base_before[ph] = q[2];
@@ -119,7 +130,8 @@ int main(int argc, char** argv) {
         r.landing_error_m = std::abs(track - (track0 + (w == 0 ? P.offset : -P.offset)));
       // Back on two wheels: each carries a quarter of the weight at the end of the phase.
       const double t_end = ph == 0 ? 5.2 : 10.0;
-      if (t >= t_end - 0.05) r.landed = std::min(load_sw, load_st) > 0.25 * params.totalMass() * 9.81;
+      if (t >= t_end - 0.05)
+        r.landed = std::min(load_sw, load_st) > 0.25 * params.totalMass() * 9.81;
       if (q[2] < 0.5 && !fell) {
         fell = true;
         std::printf("  FELL at t = %.2f s\n", t);
@@ -131,8 +143,9 @@ int main(int argc, char** argv) {
     std::printf("  %-8s %14s %18s %16s %11s\n", "step", "clearance [m]", "landing error [m]",
                 "height drop [m]", "two wheels");
     for (int ph = 0; ph < 2; ++ph)
-      std::printf("  %-8s %14.3f %18.3f %16.3f %11s\n", ph == 0 ? "out" : "back", res[ph].clearance_m,
-                  res[ph].landing_error_m, res[ph].height_drop_m, res[ph].landed ? "yes" : "NO");
+      std::printf("  %-8s %14.3f %18.3f %16.3f %11s\n", ph == 0 ? "out" : "back",
+                  res[ph].clearance_m, res[ph].landing_error_m, res[ph].height_drop_m,
+                  res[ph].landed ? "yes" : "NO");
     all_ok = all_ok && !fell && res[0].landed && res[1].landed;
     log.flush();
     pedi::sim::runPlotScript(std::string(PEDI_SOURCE_DIR) + "/examples/plot_csv.py",

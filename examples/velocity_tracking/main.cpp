@@ -29,8 +29,10 @@ struct Profile {
     double t0, t1;
   };
   // stand | spin two full turns (peak 3.0 rad/s) | weave at 0.8 m/s | accelerate to 1.6 m/s | stop
-  std::vector<Segment> segments{{"stand", 0.0, 2.0},      {"spin", 2.0, 7.0},
-                                {"weave", 7.0, 16.6},     {"accelerate", 16.6, 21.6},
+  std::vector<Segment> segments{{"stand", 0.0, 2.0},
+                                {"spin", 2.0, 7.0},
+                                {"weave", 7.0, 16.6},
+                                {"accelerate", 16.6, 21.6},
                                 {"stop", 21.6, 23.6}};
   static constexpr double kSpinRate = 4.0 * M_PI / 4.2;  // 2 turns over the 5 s segment's ramps
   static constexpr double kWeaveSpeed = 0.8, kWeaveHeading = 0.6, kWeavePeriod = 4.0;
@@ -40,7 +42,8 @@ struct Profile {
     const Segment& weave = segments[2];
     const Segment& acc = segments[3];
     if (t >= weave.t0 && t < weave.t1)
-      return kWeaveSpeed * ramp(t, weave.t0, weave.t0 + 0.8) * (1.0 - ramp(t, weave.t1 - 0.8, weave.t1));
+      return kWeaveSpeed * ramp(t, weave.t0, weave.t0 + 0.8) *
+             (1.0 - ramp(t, weave.t1 - 0.8, weave.t1));
     if (t >= acc.t0 && t < acc.t1)
       return kTopSpeed * ramp(t, acc.t0, acc.t0 + 1.2) * (1.0 - ramp(t, acc.t1 - 1.0, acc.t1));
     return 0.0;
@@ -57,7 +60,8 @@ struct Profile {
       const double om = 2.0 * M_PI / kWeavePeriod;
       const double u0 = std::clamp(s, 0.0, 1.0), u1 = std::clamp(S - s, 0.0, 1.0);
       const double r = (3 * u0 * u0 - 2 * u0 * u0 * u0) * (3 * u1 * u1 - 2 * u1 * u1 * u1);
-      const double dr = (s < 1.0 ? 6 * u0 - 6 * u0 * u0 : 0.0) - (S - s < 1.0 ? 6 * u1 - 6 * u1 * u1 : 0.0);
+      const double dr =
+          (s < 1.0 ? 6 * u0 - 6 * u0 * u0 : 0.0) - (S - s < 1.0 ? 6 * u1 - 6 * u1 * u1 : 0.0);
       return kWeaveHeading * (om * std::cos(om * s) * r + std::sin(om * s) * dr);
     }
     return 0.0;
@@ -98,20 +102,29 @@ int main(int argc, char** argv) {
   pedi::sim::ClosedLoopConfig loop_cfg;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
-    else if (a == "--nmpc-rate" && i + 1 < argc) cfg.nmpc_rate_hz = std::atof(argv[++i]);
-    else if (a == "--rti") cfg.use_rti = true;
-    else if (a == "--planner-thread") loop_cfg.planner_thread = true;
-    else if (a == "--measured-delay") loop_cfg.delay_from_solve_time = true;
+    if (a == "--out" && i + 1 < argc)
+      out_dir = argv[++i];
+    else if (a == "--nmpc-rate" && i + 1 < argc)
+      cfg.nmpc_rate_hz = std::atof(argv[++i]);
+    else if (a == "--rti")
+      cfg.use_rti = true;
+    else if (a == "--planner-thread")
+      loop_cfg.planner_thread = true;
+    else if (a == "--measured-delay")
+      loop_cfg.delay_from_solve_time = true;
     else {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay]\n", argv[0]);
+      std::fprintf(
+          stderr,
+          "usage: %s [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay]\n",
+          argv[0]);
       return 2;
     }
   }
   const auto robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
   const pedi::TrbParams params = pedi::rbd::trbParams(robot);
   pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_cones.xml"), robot);
-  sim.reset(pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
+  sim.reset(
+      pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
   const Profile prof;
   Eigen::Vector3d cone1, cone2;  // on the commanded path from the weave's start
   weaveCones(prof, cone1, cone2);
@@ -119,8 +132,10 @@ int main(int argc, char** argv) {
   pedi::LocomotionController ctrl(robot, params, cfg);
   pedi::sim::ClosedLoopRunner loop(sim, ctrl, loop_cfg);
 
-  std::printf("velocity_tracking: spin %.1f rad/s, weave %.1f m/s around two cones %.2f m apart, accelerate to %.1f m/s\n",
-              Profile::kSpinRate, Profile::kWeaveSpeed, (cone2 - cone1).norm(), Profile::kTopSpeed);
+  std::printf(
+      "velocity_tracking: spin %.1f rad/s, weave %.1f m/s around two cones %.2f m apart, "
+      "accelerate to %.1f m/s\n",
+      Profile::kSpinRate, Profile::kWeaveSpeed, (cone2 - cone1).norm(), Profile::kTopSpeed);
   std::printf("NMPC %.0f Hz (%s%s), WBC 800 Hz, state 1 kHz, physics %.2f ms\n", cfg.nmpc_rate_hz,
               cfg.use_rti ? "real-time iterations" : "warm-started solves",
               loop_cfg.planner_thread ? ", own thread" : "", 1e3 * sim.physicsDt());
@@ -158,8 +173,9 @@ int main(int argc, char** argv) {
     const pedi::sim::TorsoMotion m = pedi::sim::torsoMotion(q, v);
     const auto& st = ctrl.stats();
     const int seg = prof.segmentAt(t);
-    log.row({t, double(seg), prof.v(t), m.forward_speed_mps, prof.w(t), m.omega_W.z(), q[0], q[1], q[2],
-             m.rpy.y(), m.rpy.z(), double(st.last_nmpc_iterations), 1e3 * st.last_nmpc_solve_time_s,
+    log.row({t, double(seg), prof.v(t), m.forward_speed_mps, prof.w(t), m.omega_W.z(), q[0], q[1],
+             q[2], m.rpy.y(), m.rpy.z(), double(st.last_nmpc_iterations),
+             1e3 * st.last_nmpc_solve_time_s,
              st.last_nmpc_status == pedi::NmpcStatus::Solved ? 1.0 : 0.0,
              loop.lastWbcCommand().status == pedi::WbcStatus::Ok ? 1.0 : 0.0});
     if (seg >= 0) {
@@ -174,36 +190,39 @@ int main(int argc, char** argv) {
       std::printf("  FELL at t = %.2f s\n", t);
     }
     if (t >= next_progress) {
-      std::printf("  t %5.1f / %.1f s  [%-10s] v %5.2f (cmd %5.2f) m/s  yaw rate %5.2f (cmd %5.2f) rad/s\n", t, T,
-                  seg >= 0 ? prof.segments[seg].name : "", m.forward_speed_mps, prof.v(t), m.omega_W.z(), prof.w(t));
+      std::printf(
+          "  t %5.1f / %.1f s  [%-10s] v %5.2f (cmd %5.2f) m/s  yaw rate %5.2f (cmd %5.2f) rad/s\n",
+          t, T, seg >= 0 ? prof.segments[seg].name : "", m.forward_speed_mps, prof.v(t),
+          m.omega_W.z(), prof.w(t));
       std::fflush(stdout);
       next_progress += 2.0;
     }
   });
   log.flush();
   const auto& st = ctrl.stats();
-  std::printf("\nNMPC %ld solves (%ld not used), WBC %ld ticks (%ld on the fallback)\n", st.nmpc_solves,
-              st.nmpc_failures, st.wbc_ticks, st.wbc_failures);
+  std::printf("\nNMPC %ld solves (%ld not used), WBC %ld ticks (%ld on the fallback)\n",
+              st.nmpc_solves, st.nmpc_failures, st.wbc_ticks, st.wbc_failures);
   std::printf("%-11s %14s %16s %14s %16s\n", "segment", "RMSE v [m/s]", "RMSE yaw [rad/s]",
               "peak |v| [m/s]", "peak |yaw| [r/s]");
   for (std::size_t s = 0; s < nseg; ++s) {
     if (!cnt[s]) continue;
-    std::printf("%-11s %14.3f %16.3f %14.2f %16.2f\n", prof.segments[s].name, std::sqrt(se_v[s] / cnt[s]),
-                std::sqrt(se_w[s] / cnt[s]), peak_v[s], peak_w[s]);
+    std::printf("%-11s %14.3f %16.3f %14.2f %16.2f\n", prof.segments[s].name,
+                std::sqrt(se_v[s] / cnt[s]), std::sqrt(se_w[s] / cnt[s]), peak_v[s], peak_w[s]);
   }
-  std::printf("asked for: spin >= 2 rad/s (reached %.2f), forward >= 1.5 m/s (reached %.2f)\n", peak_w[1],
-              peak_v[3]);
+  std::printf("asked for: spin >= 2 rad/s (reached %.2f), forward >= 1.5 m/s (reached %.2f)\n",
+              peak_w[1], peak_v[3]);
   const pedi::sim::ClosedLoopTiming& tm = loop.timing();
   if (loop_cfg.planner_thread)
     std::printf("wall time: paced to the wall clock, the NMPC on its own thread\n");
   else
-    std::printf("wall time: physics %.2f s, WBC %.2f s, NMPC %.2f s; real-time factor %.1f\n", tm.physics_s,
-                tm.wbc_s, tm.nmpc_s, T / tm.total());
+    std::printf("wall time: physics %.2f s, WBC %.2f s, NMPC %.2f s; real-time factor %.1f\n",
+                tm.physics_s, tm.wbc_s, tm.nmpc_s, T / tm.total());
   char args[512];
-  std::snprintf(args, sizeof(args), "%s %s %.4f %.4f %.4f %.4f", log.path().c_str(), out_dir.c_str(), cone1.x(),
-                cone1.y(), cone2.x(), cone2.y());
-  if (pedi::sim::runPlotScript(std::string(PEDI_SOURCE_DIR) + "/examples/velocity_tracking/plot_velocity_tracking.py",
-                               args))
+  std::snprintf(args, sizeof(args), "%s %s %.4f %.4f %.4f %.4f", log.path().c_str(),
+                out_dir.c_str(), cone1.x(), cone1.y(), cone2.x(), cone2.y());
+  if (pedi::sim::runPlotScript(
+          std::string(PEDI_SOURCE_DIR) + "/examples/velocity_tracking/plot_velocity_tracking.py",
+          args))
     std::printf("plots: %s/velocity_tracking.png, %s/path.png\n", out_dir.c_str(), out_dir.c_str());
   std::printf("CSV log: %s\n", log.path().c_str());
   std::printf("result: %s\n", t_fell < 0.0 ? "stayed up through every segment" : "FELL");

@@ -9,9 +9,9 @@
 // and eventually falls. Balancing is the NMPC's job (examples velocity_tracking, stepping).
 // Prints how long the robot stayed up and the torso's drift; writes DIR/wbc_standing.csv/.png.
 #include <Eigen/Geometry>
-#include <cstdio>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <string>
 
@@ -26,8 +26,10 @@ int main(int argc, char** argv) {
   double seconds = 10.0;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--out" && i + 1 < argc) out_dir = argv[++i];
-    else if (a == "--seconds" && i + 1 < argc) seconds = std::atof(argv[++i]);
+    if (a == "--out" && i + 1 < argc)
+      out_dir = argv[++i];
+    else if (a == "--seconds" && i + 1 < argc)
+      seconds = std::atof(argv[++i]);
     else {
       std::fprintf(stderr, "usage: %s [--out DIR] [--seconds S]\n", argv[0]);
       return 2;
@@ -44,7 +46,8 @@ int main(int argc, char** argv) {
   sim.trueState(s.q, s.v);
   pedi::rbd::RobotData data(robot);
   pedi::rbd::forwardKinematics(robot, data, s.q, s.v);
-  const pedi::rbd::Placement X = pedi::rbd::framePlacement(robot, data, robot.frameId(cfg.base_frame));
+  const pedi::rbd::Placement X =
+      pedi::rbd::framePlacement(robot, data, robot.frameId(cfg.base_frame));
   pedi::WbcReference ref;
   ref.torso_position = X.act(cfg.torso_point_in_base);
   ref.torso_rotation = X.R;
@@ -72,7 +75,8 @@ int main(int argc, char** argv) {
       sim.setCommand(cmd);
       if (ticks % 8 == 0) {
         pedi::rbd::forwardKinematics(robot, data, s.q, s.v);
-        const pedi::rbd::Placement Xb = pedi::rbd::framePlacement(robot, data, robot.frameId(cfg.base_frame));
+        const pedi::rbd::Placement Xb =
+            pedi::rbd::framePlacement(robot, data, robot.frameId(cfg.base_frame));
         const Eigen::Vector3d p = Xb.act(cfg.torso_point_in_base);
         const pedi::sim::TorsoMotion m = pedi::sim::torsoMotion(s.q, s.v);
         log.row({sim.time(), p.x() - ref.torso_position.x(), p.z(), m.rpy.y(), m.forward_speed_mps,
@@ -84,16 +88,20 @@ int main(int argc, char** argv) {
     ++n;
   }
   sim.trueState(s.q, s.v);
-  std::printf("wbc_standing: WBC alone at 800 Hz, %ld ticks, %ld not Ok, at most %.0f QP iterations\n",
-              ticks, not_ok, max_iters);
+  std::printf(
+      "wbc_standing: WBC alone at 800 Hz, %ld ticks, %ld not Ok, at most %.0f QP iterations\n",
+      ticks, not_ok, max_iters);
   if (t_fall >= 0.0)
-    std::printf("  the robot stayed up for %.2f s, then fell (no NMPC: nothing plans the balance)\n", t_fall);
+    std::printf(
+        "  the robot stayed up for %.2f s, then fell (no NMPC: nothing plans the balance)\n",
+        t_fall);
   else
     std::printf("  the robot stayed up for the whole %.1f s\n", seconds);
   std::printf("  torso drift before the fall: %.3f m\n", s.q[0] - X.p.x());
   log.flush();
-  pedi::sim::runPlotScript(std::string(PEDI_SOURCE_DIR) + "/examples/plot_csv.py",
-                           log.path() + " " + out_dir + "/wbc_standing.png torso_x,torso_z,pitch,v_fwd,tau_max");
+  pedi::sim::runPlotScript(
+      std::string(PEDI_SOURCE_DIR) + "/examples/plot_csv.py",
+      log.path() + " " + out_dir + "/wbc_standing.png torso_x,torso_z,pitch,v_fwd,tau_max");
   std::printf("CSV log: %s\n", log.path().c_str());
   return 0;
 }

@@ -36,8 +36,7 @@ LocomotionConfig LocomotionConfig::tron1() {
 
 LocomotionController::LocomotionController(const rbd::RobotModel& robot, const TrbParams& params,
                                            const LocomotionConfig& config)
-    : robot_(robot),
-      params_(params),
+    : params_(params),
       cfg_(config),
       mapping_(robot, params, config.wbc),
       mapping_hold_(robot, params, config.wbc) {
@@ -54,7 +53,8 @@ LocomotionController::LocomotionController(const rbd::RobotModel& robot, const T
   schedule_ = ContactSchedule::ground(cfg_.nmpc.horizon);
   x0_ = Eigen::VectorXd::Zero(nmpc_->nx());
   x_hold_ = Eigen::VectorXd::Zero(nmpc_->nx());
-  shift_.assign(static_cast<std::size_t>(cfg_.nmpc.horizon + 1), Eigen::Matrix<double, 9, 1>::Zero());
+  shift_.assign(static_cast<std::size_t>(cfg_.nmpc.horizon + 1),
+                Eigen::Matrix<double, 9, 1>::Zero());
   TrbPlan empty;
   empty.resize(cfg_.nmpc.horizon, nmpc_->nx(), nmpc_->nu());
   plans_ = std::make_unique<TripleBuffer<TrbPlan>>(empty);
@@ -200,8 +200,10 @@ void LocomotionController::holdPose(const WbcState& state) {
   // to the measured wheels' midpoint and heading), weight shared.
   if (!mapping_hold_.map(state, x_hold_)) return;
   const Eigen::VectorXd& xs = nmpc_->stanceState();
-  const Eigen::Vector3d mid_s = 0.5 * (xs.segment<3>(trb::wheelPos(0)) + xs.segment<3>(trb::wheelPos(1)));
-  Eigen::Vector3d mid = 0.5 * (x_hold_.segment<3>(trb::wheelPos(0)) + x_hold_.segment<3>(trb::wheelPos(1)));
+  const Eigen::Vector3d mid_s =
+      0.5 * (xs.segment<3>(trb::wheelPos(0)) + xs.segment<3>(trb::wheelPos(1)));
+  Eigen::Vector3d mid =
+      0.5 * (x_hold_.segment<3>(trb::wheelPos(0)) + x_hold_.segment<3>(trb::wheelPos(1)));
   mid.z() = mid_s.z();
   const double yaw = x_hold_[trb::kTorsoEuler + 2] - xs[trb::kTorsoEuler + 2];
   const Eigen::Matrix3d Rz = Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()).toRotationMatrix();

@@ -62,7 +62,8 @@ void wbcReferenceFromPlan(const TrbPlan& plan, double t, const TrbParams& params
   if (past_end) {
     ref.torso_angular_acceleration.setZero();
   } else {
-    const Eigen::Vector3d ea = xa.segment<3>(trb::kTorsoEuler), eb = xb.segment<3>(trb::kTorsoEuler);
+    const Eigen::Vector3d ea = xa.segment<3>(trb::kTorsoEuler),
+                          eb = xb.segment<3>(trb::kTorsoEuler);
     const Eigen::Vector3d wa = eulerRateToWorldOmega(ea) * xa.segment<3>(nq + trb::kTorsoEuler);
     const Eigen::Vector3d wb = eulerRateToWorldOmega(eb) * xb.segment<3>(nq + trb::kTorsoEuler);
     ref.torso_angular_acceleration = (wb - wa) / plan.dt_s;

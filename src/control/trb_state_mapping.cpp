@@ -31,7 +31,10 @@ Eigen::Matrix3d eulerRateToWorldOmega(const Eigen::Vector3d& rpy) {
 
 TrbStateMapping::TrbStateMapping(const rbd::RobotModel& robot, const TrbParams& params,
                                  const WbcConfig& frames)
-    : robot_(robot), data_(robot), params_(params), torso_point_in_base_(frames.torso_point_in_base) {
+    : robot_(robot),
+      data_(robot),
+      params_(params),
+      torso_point_in_base_(frames.torso_point_in_base) {
   base_frame_ = robot.frameId(frames.base_frame);
   for (int i = 0; i < 2; ++i) {
     wheel_frame_[i] = robot.frameId(frames.wheel_frames[i]);
@@ -84,7 +87,8 @@ bool TrbStateMapping::map(const WbcState& s, Eigen::Ref<Eigen::VectorXd> x) {
     const Eigen::Vector3d axis_W = Xw.R * wheel_axis_body_[i];
     x.segment<3>(trb::wheelPos(i)) = Xw.p;
     x.segment<3>(trb::kVel + trb::wheelPos(i)) = Vw.head<3>();
-    const rbd::Joint& jt = robot_.joints()[robot_.bodies()[robot_.frames()[wheel_frame_[i]].body].joint];
+    const rbd::Joint& jt =
+        robot_.joints()[robot_.bodies()[robot_.frames()[wheel_frame_[i]].body].joint];
     x[trb::wheelAngle(i)] = s.q[jt.idx_q];
     x[trb::kVel + trb::wheelAngle(i)] = Vw.tail<3>().dot(axis_W);  // absolute spin rate
     sum_pw += Xw.p;

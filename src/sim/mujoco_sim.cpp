@@ -28,12 +28,14 @@ Eigen::VectorXd standingConfiguration(const rbd::RobotModel& robot, const std::s
 
 TorsoMotion torsoMotion(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   TorsoMotion m;
-  const Eigen::Matrix3d R = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
+  const Eigen::Matrix3d R =
+      Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized().toRotationMatrix();
   m.position_W = q.head<3>();
   m.rpy = eulerZyxFromRotation(R);
   m.velocity_W = v.head<3>();
   m.omega_W = R * v.segment<3>(3);
-  m.forward_speed_mps = m.velocity_W.dot(Eigen::Vector3d(std::cos(m.rpy.z()), std::sin(m.rpy.z()), 0.0));
+  m.forward_speed_mps =
+      m.velocity_W.dot(Eigen::Vector3d(std::cos(m.rpy.z()), std::sin(m.rpy.z()), 0.0));
   return m;
 }
 
@@ -111,7 +113,9 @@ MujocoSim::~MujocoSim() {
   if (m_) mj_deleteModel(m_);
 }
 
-void MujocoSim::reset(const Eigen::VectorXd& q) { reset(q, Eigen::VectorXd::Zero(6 + numJoints())); }
+void MujocoSim::reset(const Eigen::VectorXd& q) {
+  reset(q, Eigen::VectorXd::Zero(6 + numJoints()));
+}
 
 void MujocoSim::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   const int nj = numJoints();
@@ -205,7 +209,8 @@ const SensorReading& MujocoSim::sense() {
   if (n.orientation_std_rad > 0.0) {
     const Eigen::Vector3d e(noise(n.orientation_std_rad), noise(n.orientation_std_rad),
                             noise(n.orientation_std_rad));
-    if (e.norm() > 0.0) quat = quat * Eigen::Quaterniond(Eigen::AngleAxisd(e.norm(), e.normalized()));
+    if (e.norm() > 0.0)
+      quat = quat * Eigen::Quaterniond(Eigen::AngleAxisd(e.norm(), e.normalized()));
   }
   reading_.imu.quat_wxyz = Eigen::Vector4d(quat.w(), quat.x(), quat.y(), quat.z());
   for (int i = 0; i < 3; ++i) {
@@ -277,6 +282,7 @@ void MujocoSim::setGeomPosition(const std::string& geom, const Eigen::Vector3d& 
 Eigen::Vector3d MujocoSim::sitePosition(const std::string& site) const {
   const int id = mj_name2id(m_, mjOBJ_SITE, site.c_str());
   if (id < 0) throw std::invalid_argument("MujocoSim: no site '" + site + "'");
-  return Eigen::Vector3d(d_->site_xpos[3 * id], d_->site_xpos[3 * id + 1], d_->site_xpos[3 * id + 2]);
+  return Eigen::Vector3d(d_->site_xpos[3 * id], d_->site_xpos[3 * id + 1],
+                         d_->site_xpos[3 * id + 2]);
 }
 }  // namespace pedi::sim

@@ -91,7 +91,8 @@ TEST(LocomotionController, BadStatesGetStatusesNotExceptions) {
   EXPECT_EQ(ctrl.stats().wbc_failures, 1);
   // A good solve afterwards is used, and the bad state did not poison it.
   ctrl.solveNmpc(0.01, f.state);
-  EXPECT_TRUE(ctrl.nmpc().solution().ok()) << toString(ctrl.nmpc().solution().status) << ": " << ctrl.nmpc().solution().message;
+  EXPECT_TRUE(ctrl.nmpc().solution().ok())
+      << toString(ctrl.nmpc().solution().status) << ": " << ctrl.nmpc().solution().message;
   ctrl.activatePlan();
   EXPECT_EQ(ctrl.computeTorques(0.01, f.state).status, WbcStatus::Ok);
   EXPECT_TRUE(ctrl.activePlan().valid);  // the WBC side picked it up at that tick
@@ -118,7 +119,8 @@ TEST(LocomotionController, StepCommandBecomesASwingScheduleAndALiftedReference) 
   }
   // Mid-swing the right wheel's reference is lifted; after landing it is 5 cm further right.
   const NmpcReference& r = ctrl.nmpcReference();
-  const int mid = static_cast<int>(std::lround(0.2 / dt)), after = static_cast<int>(std::lround(0.4 / dt));
+  const int mid = static_cast<int>(std::lround(0.2 / dt)),
+            after = static_cast<int>(std::lround(0.4 / dt));
   EXPECT_NEAR(r.x[mid][trb::wheelPos(1) + 2] - r.x[0][trb::wheelPos(1) + 2], 0.06, 0.01);
   EXPECT_NEAR(r.x[after][trb::wheelPos(1) + 2], r.x[0][trb::wheelPos(1) + 2], 1e-9);
   EXPECT_NEAR(r.x[after][trb::wheelPos(1) + 1] - r.x[0][trb::wheelPos(1) + 1], -0.05, 1e-6);

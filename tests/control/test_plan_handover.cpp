@@ -42,9 +42,11 @@ TEST(PlanHandover, StageTimesGiveThePlansStates) {
     wbcReferenceFromPlan(p, p.t0_s + k * p.dt_s, params, r);
     const Eigen::VectorXd& x = p.x[k];
     const int v = trb::kVel;
-    EXPECT_LT((r.torso_position + p.torso_point_offset_W - x.segment<3>(trb::kTorsoPos)).norm(), 1e-12);
+    EXPECT_LT((r.torso_position + p.torso_point_offset_W - x.segment<3>(trb::kTorsoPos)).norm(),
+              1e-12);
     EXPECT_LT((r.torso_velocity - x.segment<3>(v + trb::kTorsoPos)).norm(), 1e-12);
-    EXPECT_LT((r.torso_rotation - rotationFromEulerZyx(x.segment<3>(trb::kTorsoEuler))).norm(), 1e-12);
+    EXPECT_LT((r.torso_rotation - rotationFromEulerZyx(x.segment<3>(trb::kTorsoEuler))).norm(),
+              1e-12);
     EXPECT_LT((r.torso_angular_velocity - eulerRateToWorldOmega(x.segment<3>(trb::kTorsoEuler)) *
                                               x.segment<3>(v + trb::kTorsoEuler))
                   .norm(),
@@ -69,8 +71,10 @@ TEST(PlanHandover, BetweenStagesTheVelocityFollowsTheStageAcceleration) {
   const double t = p.t0_s + 2.3 * p.dt_s, h = 1e-4 * p.dt_s;
   wbcReferenceFromPlan(p, t - h, TrbParams::tron1(), r0);
   wbcReferenceFromPlan(p, t + h, TrbParams::tron1(), r1);
-  EXPECT_LT(((r1.torso_velocity - r0.torso_velocity) / (2 * h) - r0.torso_acceleration).norm(), 1e-6);
-  EXPECT_LT(((r1.wheels[0].velocity - r0.wheels[0].velocity) / (2 * h) - r0.wheels[0].acceleration).norm(),
+  EXPECT_LT(((r1.torso_velocity - r0.torso_velocity) / (2 * h) - r0.torso_acceleration).norm(),
+            1e-6);
+  EXPECT_LT(((r1.wheels[0].velocity - r0.wheels[0].velocity) / (2 * h) - r0.wheels[0].acceleration)
+                .norm(),
             1e-6);
 }
 
@@ -79,12 +83,14 @@ TEST(PlanHandover, PastTheEndHoldsTheLastStateAtRestAndBeforeTheStartTheFirst) {
   const TrbPlan p = randomPlan(6, rng);
   WbcReference r;
   wbcReferenceFromPlan(p, p.t0_s + 10.0, TrbParams::tron1(), r);
-  EXPECT_LT((r.torso_position + p.torso_point_offset_W - p.x[6].segment<3>(trb::kTorsoPos)).norm(), 1e-12);
+  EXPECT_LT((r.torso_position + p.torso_point_offset_W - p.x[6].segment<3>(trb::kTorsoPos)).norm(),
+            1e-12);
   EXPECT_EQ(r.torso_acceleration.norm(), 0.0);
   EXPECT_EQ(r.wheels[0].acceleration.norm(), 0.0);
   EXPECT_DOUBLE_EQ(p.remaining(p.t0_s + 10.0), 6 * p.dt_s - 10.0);
   wbcReferenceFromPlan(p, p.t0_s - 1.0, TrbParams::tron1(), r);
-  EXPECT_LT((r.torso_position + p.torso_point_offset_W - p.x[0].segment<3>(trb::kTorsoPos)).norm(), 1e-12);
+  EXPECT_LT((r.torso_position + p.torso_point_offset_W - p.x[0].segment<3>(trb::kTorsoPos)).norm(),
+            1e-12);
 }
 
 TEST(TripleBuffer, HandsOverTheLatestValue) {

@@ -100,7 +100,8 @@ TEST(ClosedLoop, LateralStepLandsAndReturnsToTwoWheelStance) {
   Rig r;
   r.start();
   const double offset = 0.08;
-  const double track0 = (r.sim->sitePosition("wheel_L_centre") - r.sim->sitePosition("wheel_R_centre")).y();
+  const double track0 =
+      (r.sim->sitePosition("wheel_L_centre") - r.sim->sitePosition("wheel_R_centre")).y();
   double min_left_z_swing = 1.0, max_left_z = 0.0, z_before = 0.0, drop = 0.0;
   r.run(5.5, [&](double t) {
     LocomotionCommand c;
@@ -115,7 +116,8 @@ TEST(ClosedLoop, LateralStepLandsAndReturnsToTwoWheelStance) {
     if (t > 2.12 && t < 2.18) min_left_z_swing = std::min(min_left_z_swing, zl);
     max_left_z = std::max(max_left_z, zl);
   });
-  const double track = (r.sim->sitePosition("wheel_L_centre") - r.sim->sitePosition("wheel_R_centre")).y();
+  const double track =
+      (r.sim->sitePosition("wheel_L_centre") - r.sim->sitePosition("wheel_R_centre")).y();
   EXPECT_GT(min_left_z_swing, 0.127 + 0.02) << "the left wheel did not lift mid-swing";
   EXPECT_NEAR(track - track0, offset, 0.04);
   EXPECT_LT(drop, 0.05);

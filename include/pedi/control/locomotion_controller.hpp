@@ -46,7 +46,7 @@ struct StepCommand {
 struct LocomotionCommand {
   double forward_speed_mps = 0.0;  ///< along the torso's heading
   double yaw_rate_radps = 0.0;
-  double torso_height_offset_m = 0.0;  ///< relative to the stance height
+  double torso_height_offset_m = 0.0;   ///< relative to the stance height
   double torso_pitch_offset_rad = 0.0;  ///< relative to the balanced stance pitch
   StepCommand step;
 };
@@ -69,11 +69,11 @@ struct LocomotionConfig {
 
 struct LocomotionStats {
   long nmpc_solves = 0;
-  long nmpc_failures = 0;   ///< solves whose plan was not used (the previous plan was kept)
+  long nmpc_failures = 0;  ///< solves whose plan was not used (the previous plan was kept)
   long wbc_ticks = 0;
-  long wbc_failures = 0;    ///< ticks on the WBC's damping fallback
+  long wbc_failures = 0;        ///< ticks on the WBC's damping fallback
   long plan_expired_ticks = 0;  ///< ticks past the end of the active plan (holding its end)
-  long no_plan_ticks = 0;  ///< ticks before any plan: damping
+  long no_plan_ticks = 0;       ///< ticks before any plan: damping
   NmpcStatus last_nmpc_status = NmpcStatus::NotPrepared;
   int last_nmpc_iterations = 0;
   double last_nmpc_solve_time_s = 0.0;
@@ -131,7 +131,6 @@ class LocomotionController {
   void plannerLoop();
   void holdPose(const WbcState& state);
 
-  const rbd::RobotModel& robot_;
   TrbParams params_;
   LocomotionConfig cfg_;
   std::unique_ptr<Nmpc> nmpc_;

@@ -20,8 +20,8 @@ class TripleBuffer {
   T& back() { return slots_[back_]; }
   /// Producer side: makes back() the latest value.
   void publish() {
-    const std::uint8_t prev = middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh),
-                                               std::memory_order_acq_rel);
+    const std::uint8_t prev =
+        middle_.exchange(static_cast<std::uint8_t>(back_ | kFresh), std::memory_order_acq_rel);
     back_ = prev & kIndex;
   }
   /// Consumer side: true (and front() updated) when a value was published since the last fetch.
