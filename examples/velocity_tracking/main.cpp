@@ -81,7 +81,7 @@ void weaveCones(const Profile& p, Eigen::Vector3d& c1, Eigen::Vector3d& c2) {
   const double dt = 1e-3, t0 = p.segments[2].t0, s1 = 0.8 + 0.5 * Profile::kWeavePeriod,
                s2 = 0.8 + Profile::kWeavePeriod;
   double x = 0, y = 0, yaw = 0, ymax = 0;
-  Eigen::Vector2d a, b;
+  Eigen::Vector2d a = Eigen::Vector2d::Zero(), b = Eigen::Vector2d::Zero();
   for (double t = t0; t < t0 + s2 + 1e-9; t += dt) {
     if (std::abs(t - (t0 + s1)) < 0.5 * dt) a = {x, y};
     x += dt * p.v(t) * std::cos(yaw);
