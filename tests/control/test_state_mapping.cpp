@@ -104,7 +104,9 @@ TEST(TrbStateMapping, YawIsUnwrappedAcrossPi) {
     s.q.segment<4>(3) << quat.w(), quat.x(), quat.y(), quat.z();
     ASSERT_TRUE(map.map(s, x));
     EXPECT_NEAR(x[trb::kTorsoEuler + 2], yaw, 1e-9);
-    if (k) EXPECT_NEAR(x[trb::kTorsoEuler + 2] - prev, 0.3, 1e-9);
+    if (k) {
+      EXPECT_NEAR(x[trb::kTorsoEuler + 2] - prev, 0.3, 1e-9);
+    }
     prev = x[trb::kTorsoEuler + 2];
   }
 }
