@@ -82,7 +82,17 @@ if(PEDI_BUILD_SIM)
     add_library(pedipulation::sim ALIAS pedipulation_sim)
     target_link_libraries(pedipulation_sim PUBLIC pedipulation mujoco::mujoco)
     target_compile_definitions(pedipulation_sim PUBLIC
-      PEDI_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models")
+      PEDI_MODELS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/models"
+      PRIVATE PEDI_SIM_SCRIPTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/src/sim")
+    # Off-screen rendering (OffscreenRenderer) needs an EGL library; without one the renderer
+    # reports itself unavailable. MuJoCo loads the OpenGL functions itself, so no libGL.
+    pkg_check_modules(PEDI_EGL QUIET IMPORTED_TARGET egl)  # libegl-dev
+    if(PEDI_EGL_FOUND)
+      target_link_libraries(pedipulation_sim PRIVATE PkgConfig::PEDI_EGL)
+      target_compile_definitions(pedipulation_sim PRIVATE PEDI_HAVE_EGL)
+    else()
+      message(STATUS "pedipulation::sim: no EGL (libegl-dev), off-screen rendering unavailable")
+    endif()
   endif()
 endif()
 

@@ -5,6 +5,7 @@ set -euo pipefail
 PKGS=(build-essential cmake pkg-config ccache git
       libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev liburdfdom-dev libsuitesparse-dev
       libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev
+      libegl-dev libegl-mesa0 libgl1-mesa-dri
       libopenblas0-serial python3 python3-sympy python3-numpy python3-matplotlib)
 missing=()
 for p in "${PKGS[@]}"; do

@@ -1,6 +1,9 @@
-# Closed-loop tests: the locomotion controller on the MuJoCo robot (pedipulation::sim).
+# Closed-loop tests: the locomotion controller on the MuJoCo robot (pedipulation::sim), and
+# off-screen rendering of the scene.
 if(TARGET pedipulation::sim)
   pedi_add_gtest(test_closed_loop SOURCES test_closed_loop.cpp LIBS pedipulation::sim)
+  # Off-screen rendering; skips (with the reason) where no EGL context can be made.
+  pedi_add_gtest(test_offscreen_renderer SOURCES test_offscreen_renderer.cpp LIBS pedipulation::sim)
 else()
-  message(STATUS "tests/sim: pedipulation::sim not built (MuJoCo missing), skipping test_closed_loop")
+  message(STATUS "tests/sim: pedipulation::sim not built (MuJoCo missing), skipping its tests")
 endif()
