@@ -5,7 +5,8 @@
 //   velocity_tracking [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay]
 //
 // Prints the RMSE of forward speed and yaw rate per segment and writes DIR/velocity_tracking.csv,
-// DIR/velocity_tracking.png (desired vs measured, segments shaded, as Fig. 2) and DIR/path.png.
+// DIR/velocity_tracking.png (desired vs measured, segments shaded, as Fig. 2), DIR/path.png and
+// DIR/filmstrip.png (key frames, rendered off-screen when EGL is available).
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
@@ -17,6 +18,7 @@
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 #include "pedi/sim/closed_loop.hpp"
+#include "pedi/sim/offscreen_renderer.hpp"
 
 namespace {
 
@@ -129,6 +131,13 @@ int main(int argc, char** argv) {
   Eigen::Vector3d cone1, cone2;  // on the commanded path from the weave's start
   weaveCones(prof, cone1, cone2);
   bool cones_placed = false;
+  // Key frames of the filmstrip: standing, spinning, three points of the weave, at speed, stopped.
+  const std::vector<double> key_times{1.0, 4.0, 9.0, 11.0, 13.0, 19.5, 23.5};
+  std::size_t next_key = 0;
+  pedi::sim::RenderOptions render_opt;
+  render_opt.msaa_samples = 0;
+  pedi::sim::OffscreenRenderer renderer(sim.model(), 320, 240, render_opt);
+  std::vector<pedi::sim::RgbImage> frames;
   pedi::LocomotionController ctrl(robot, params, cfg);
   pedi::sim::ClosedLoopRunner loop(sim, ctrl, loop_cfg);
 
@@ -171,6 +180,17 @@ int main(int argc, char** argv) {
     if (++n % log_every) return;
     sim.trueState(q, v);
     const pedi::sim::TorsoMotion m = pedi::sim::torsoMotion(q, v);
+    if (next_key < key_times.size() && t >= key_times[next_key]) {
+      if (renderer.available()) {
+        pedi::sim::RenderCamera cam;
+        cam.lookat = {q[0], q[1], 0.45};
+        cam.distance = 2.6;
+        char label[32];
+        std::snprintf(label, sizeof(label), "t = %.1f s", t);
+        frames.push_back(renderer.render(sim.model(), sim.data(), cam, label));
+      }
+      ++next_key;
+    }
     const auto& st = ctrl.stats();
     const int seg = prof.segmentAt(t);
     log.row({t, double(seg), prof.v(t), m.forward_speed_mps, prof.w(t), m.omega_W.z(), q[0], q[1],
@@ -224,6 +244,10 @@ int main(int argc, char** argv) {
           std::string(PEDI_SOURCE_DIR) + "/examples/velocity_tracking/plot_velocity_tracking.py",
           args))
     std::printf("plots: %s/velocity_tracking.png, %s/path.png\n", out_dir.c_str(), out_dir.c_str());
+  if (!renderer.available())
+    std::printf("filmstrip skipped: %s\n", renderer.why());
+  else if (pedi::sim::writeFilmstrip(out_dir + "/filmstrip.png", frames, 0))
+    std::printf("filmstrip: %s/filmstrip.png (%zu key frames)\n", out_dir.c_str(), frames.size());
   std::printf("CSV log: %s\n", log.path().c_str());
   std::printf("result: %s\n", t_fell < 0.0 ? "stayed up through every segment" : "FELL");
   return t_fell < 0.0 ? 0 : 1;
