@@ -24,6 +24,11 @@ ClosedLoopRunner::ClosedLoopRunner(MujocoSim& sim, LocomotionController& control
   state_.q = Eigen::VectorXd::Zero(7 + nj);
   state_.v = Eigen::VectorXd::Zero(6 + nj);
   joint_cmd_ = JointCommand::zero(nj);
+  if (cfg_.use_estimator) {
+    estimator_ = std::make_unique<StateEstimator>(ctrl_.robot(), cfg_.estimator);
+    est_in_.joint_q = Eigen::VectorXd::Zero(nj);
+    est_in_.joint_dq = Eigen::VectorXd::Zero(nj);
+  }
   restart();
   if (cfg_.planner_thread) ctrl_.startPlannerThread();
 }
@@ -38,6 +43,7 @@ void ClosedLoopRunner::restart() {
   next_state_ = next_wbc_ = next_nmpc_ = t_start_;
   activate_at_ = -1.0;
   sim_.trueState(state_.q, state_.v);
+  if (estimator_) estimator_->reset(state_.q.head<3>(), state_.v.head<3>());
   wall_start_ = Clock::now();
 }
 
@@ -45,7 +51,21 @@ void ClosedLoopRunner::step() {
   const double t = sim_.time(), half = 0.5 * sim_.physicsDt();
   if (t >= next_state_ - half) {
     const auto t0 = Clock::now();
-    sim_.trueState(state_.q, state_.v);
+    if (estimator_) {
+      const SensorReading& r = sim_.sense();
+      est_in_.time_s = r.time_s;
+      est_in_.imu = {r.imu.quat_wxyz, r.imu.gyro_radps, r.imu.acc_mps2};
+      est_in_.joint_q = r.q;
+      est_in_.joint_dq = r.dq;
+      for (int i = 0; i < 2; ++i) est_in_.modes[i] = ctrl_.wbcReference().wheels[i].mode;
+      const EstimatorOutput& out = estimator_->update(est_in_);
+      if (out.status == EstimatorStatus::Ok) {
+        state_.q = out.state.q;
+        state_.v = out.state.v;
+      }
+    } else {
+      sim_.trueState(state_.q, state_.v);
+    }
     timing_.state_s += since(t0);
     next_state_ = t_start_ + static_cast<double>(++state_ticks_) / cfg_.state_rate_hz;
   }

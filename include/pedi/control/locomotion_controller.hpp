@@ -91,6 +91,7 @@ class LocomotionController {
   void setCommand(const LocomotionCommand& command) { cmd_ = command; }
   const LocomotionCommand& command() const { return cmd_; }
   const LocomotionConfig& config() const { return cfg_; }
+  const rbd::RobotModel& robot() const { return robot_; }
 
   /// One-thread mode: runs the NMPC from `state` at time t; the plan becomes the WBC's after
   /// activatePlan(). Returns the NMPC's solution.

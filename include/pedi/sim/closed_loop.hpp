@@ -12,10 +12,12 @@
 #include <Eigen/Core>
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
 #include "pedi/control/locomotion_controller.hpp"
+#include "pedi/estimation/state_estimator.hpp"
 #include "pedi/sim/mujoco_sim.hpp"
 
 namespace pedi::sim {
@@ -29,6 +31,11 @@ struct ClosedLoopConfig {
   /// state at the NMPC rate and the WBC uses whatever plan has arrived. The simulation is then
   /// paced to the wall clock, so a plan is as late as its solve was (not reproducible).
   bool planner_thread = false;
+  /// The controllers run on the state estimator's output (sense() -> StateEstimator, contact
+  /// modes from the active plan's WBC reference) instead of the true state. The estimator
+  /// starts at the true base position and velocity at restart() (its odometry origin).
+  bool use_estimator = false;
+  StateEstimatorConfig estimator;
 };
 
 /// Where the time of a run went (wall seconds).
@@ -58,6 +65,8 @@ class ClosedLoopRunner {
   double time() const { return sim_.time(); }
   /// The latest 1 kHz state sample the controllers use (rbd convention).
   const WbcState& state() const { return state_; }
+  /// The estimator (use_estimator), else nullptr.
+  const StateEstimator* estimator() const { return estimator_.get(); }
   const WbcCommand& lastWbcCommand() const { return *last_cmd_; }
   const ClosedLoopTiming& timing() const { return timing_; }
   MujocoSim& sim() { return sim_; }
@@ -68,6 +77,8 @@ class ClosedLoopRunner {
   LocomotionController& ctrl_;
   ClosedLoopConfig cfg_;
   WbcState state_;
+  std::unique_ptr<StateEstimator> estimator_;
+  EstimatorInput est_in_;
   JointCommand joint_cmd_;
   const WbcCommand* last_cmd_ = nullptr;
   double next_state_ = 0.0, next_wbc_ = 0.0, next_nmpc_ = 0.0;

@@ -1,0 +1,281 @@
+// The state estimator on the MuJoCo robot. The locomotion controller drives on the true state
+// while the estimator runs beside it on sense() (encoders + IMU, with SensorNoise::tron1() where
+// stated); its estimate is compared with the truth. The last test closes the loop on the
+// estimate (ClosedLoopConfig::use_estimator). Bounds were written before the first run.
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <memory>
+#include <string>
+
+#include "pedi/control/locomotion_controller.hpp"
+#include "pedi/estimation/state_estimator.hpp"
+#include "pedi/rbd/trb_from_urdf.hpp"
+#include "pedi/sim/closed_loop.hpp"
+
+namespace pedi {
+namespace {
+
+/// Errors of the estimate against the truth over a run (from `from_s` on).
+struct Errors {
+  double rms_velocity_mps = 0.0;  ///< |v_est - v_true|, base linear velocity in W
+  double rms_height_m = 0.0;
+  double rms_tilt_rad = 0.0;  ///< angle between the estimated and true gravity directions
+  double xy_drift_m_per_min = 0.0, yaw_drift_rad_per_min = 0.0;  ///< end error / run time
+  double max_velocity_error_mps = 0.0;
+  long samples = 0;
+  long used[2] = {0, 0}, rejected[2] = {0, 0};  ///< steps a wheel in contact passed / failed
+};
+
+struct Rig {
+  rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
+  TrbParams params = rbd::trbParams(robot);
+  LocomotionConfig cfg = LocomotionConfig::tron1();
+  sim::MujocoSimConfig sim_cfg;
+  std::unique_ptr<sim::MujocoSim> sim;
+  std::unique_ptr<LocomotionController> ctrl;
+  std::unique_ptr<sim::ClosedLoopRunner> loop;
+  std::unique_ptr<StateEstimator> est;
+  EstimatorInput in;
+  Eigen::VectorXd q, v;
+
+  explicit Rig(bool noise) {
+    if (noise) sim_cfg.noise = sim::SensorNoise::tron1();
+    sim = std::make_unique<sim::MujocoSim>(sim::sceneFile("scene_flat.xml"), robot, sim_cfg);
+    sim->reset(sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
+    ctrl = std::make_unique<LocomotionController>(robot, params, cfg);
+    loop = std::make_unique<sim::ClosedLoopRunner>(*sim, *ctrl);
+    est = std::make_unique<StateEstimator>(robot);
+    q.resize(robot.nq());
+    v.resize(robot.nv());
+    sim->trueState(q, v);
+    est->reset(q.head<3>(), v.head<3>());
+    in.joint_q.resize(robot.numJoints());
+    in.joint_dq.resize(robot.numJoints());
+  }
+
+  /// Runs `seconds`; `each(t)` before every 1 kHz estimator step (set commands, in.modes).
+  Errors run(double seconds, double from_s, const std::function<void(double)>& each) {
+    Errors e;
+    double se_v = 0, se_h = 0, se_t = 0;
+    long step = 0;
+    const double t0 = sim->time();
+    loop->run(seconds, [&] {
+      if (++step % 4) return;  // physics at 4 kHz, estimator at 1 kHz
+      const double t = sim->time();
+      for (int i = 0; i < 2; ++i) in.modes[i] = ctrl->wbcReference().wheels[i].mode;
+      each(t);
+      const sim::SensorReading& r = sim->sense();
+      in.time_s = r.time_s;
+      in.imu = {r.imu.quat_wxyz, r.imu.gyro_radps, r.imu.acc_mps2};
+      in.joint_q = r.q;
+      in.joint_dq = r.dq;
+      const EstimatorOutput& o = est->update(in);
+      sim->trueState(q, v);
+      for (int i = 0; i < 2; ++i) {
+        if (in.modes[i] == ContactMode::Swing) continue;
+        ++(o.wheel_used[i] ? e.used[i] : e.rejected[i]);
+      }
+      const Eigen::Matrix3d Rt = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).toRotationMatrix();
+      const Eigen::Matrix3d Re = Eigen::Quaterniond(o.state.q[3], o.state.q[4], o.state.q[5],
+                                                    o.state.q[6])
+                                     .toRotationMatrix();
+      const double ev = (o.state.v.head<3>() - v.head<3>()).norm();
+      if (t >= t0 + from_s) {
+        se_v += ev * ev;
+        se_h += std::pow(o.state.q[2] - q[2], 2);
+        const Eigen::Vector3d gt = Rt.row(2).transpose(), ge = Re.row(2).transpose();
+        se_t += std::pow(std::atan2(gt.cross(ge).norm(), gt.dot(ge)), 2);
+        e.max_velocity_error_mps = std::max(e.max_velocity_error_mps, ev);
+        ++e.samples;
+      }
+      const double T = t - t0;
+      e.xy_drift_m_per_min = (o.state.q.head<2>() - q.head<2>()).norm() / T * 60.0;
+      const double dyaw = eulerZyxFromRotation(Re).z() - eulerZyxFromRotation(Rt).z();
+      e.yaw_drift_rad_per_min = std::abs(std::remainder(dyaw, 2.0 * M_PI)) / T * 60.0;
+    });
+    e.rms_velocity_mps = std::sqrt(se_v / e.samples);
+    e.rms_height_m = std::sqrt(se_h / e.samples);
+    e.rms_tilt_rad = std::sqrt(se_t / e.samples);
+    return e;
+  }
+};
+
+void report(const char* name, const Errors& e) {
+  std::printf(
+      "%s: RMS velocity %.4f m/s (max %.3f), height %.4f m, roll/pitch %.4f rad; drift x-y %.3f "
+      "m/min, yaw %.4f rad/min; wheel steps used %ld/%ld, rejected %ld/%ld\n",
+      name, e.rms_velocity_mps, e.max_velocity_error_mps, e.rms_height_m, e.rms_tilt_rad,
+      e.xy_drift_m_per_min, e.yaw_drift_rad_per_min, e.used[0], e.used[1], e.rejected[0],
+      e.rejected[1]);
+  ::testing::Test::RecordProperty("rms_velocity_mps", std::to_string(e.rms_velocity_mps));
+  ::testing::Test::RecordProperty("rms_height_m", std::to_string(e.rms_height_m));
+  ::testing::Test::RecordProperty("rms_tilt_rad", std::to_string(e.rms_tilt_rad));
+  ::testing::Test::RecordProperty("xy_drift_m_per_min", std::to_string(e.xy_drift_m_per_min));
+  ::testing::Test::RecordProperty("yaw_drift_rad_per_min", std::to_string(e.yaw_drift_rad_per_min));
+}
+
+/// 0.5 m/s forward and 0.5 rad/s yaw, ramped in over 1 s from t = 0.5 s.
+void driveCommand(LocomotionController& ctrl, double t) {
+  const double r = std::clamp((t - 0.5) / 1.0, 0.0, 1.0);
+  LocomotionCommand c;
+  c.forward_speed_mps = 0.5 * r;
+  c.yaw_rate_radps = 0.5 * r;
+  ctrl.setCommand(c);
+}
+
+TEST(EstimatorSim, StandingWithoutNoiseMatchesTheTruth) {
+  Rig r(false);
+  const Errors e = r.run(2.0, 0.5, [](double) {});
+  report("standing, no noise", e);
+  EXPECT_LT(e.rms_velocity_mps, 2e-3);
+  EXPECT_LT(e.rms_height_m, 3e-3);  // MuJoCo's soft contact: the wheel sinks ~1 mm
+  EXPECT_LT(e.rms_tilt_rad, 1e-9);
+  EXPECT_LT((r.est->output().state.q.head<2>() - r.q.head<2>()).norm(), 2e-3);
+  EXPECT_EQ(r.est->output().state.q.tail(r.robot.numJoints()), r.q.tail(r.robot.numJoints()));
+  EXPECT_EQ(e.rejected[0] + e.rejected[1], 0);
+}
+
+TEST(EstimatorSim, RollingVelocityEqualsTheTrueBaseVelocityWhileDriving) {
+  Rig r(false);
+  WheelOdometry odo(r.robot, r.cfg.wbc.wheel_frames, r.cfg.wbc.wheel_radius_m);
+  double se = 0.0, worst = 0.0, speed = 0.0;
+  long n = 0;
+  r.run(5.0, 0.0, [&](double t) {
+    driveCommand(*r.ctrl, t);
+    if (t < 2.0) return;
+    r.sim->trueState(r.q, r.v);
+    odo.compute(r.q, r.v);
+    for (int i = 0; i < 2; ++i) {
+      const double e = (odo.baseVelocity(i) - r.v.head<3>()).norm();
+      se += e * e;
+      worst = std::max(worst, e);
+      ++n;
+    }
+    speed = std::max(speed, r.v.head<2>().norm());
+  });
+  const double rms = std::sqrt(se / n);
+  std::printf("rolling velocity vs truth at up to %.2f m/s: RMS %.4f m/s, max %.4f m/s\n", speed,
+              rms, worst);
+  RecordProperty("rms_mps", std::to_string(rms));
+  EXPECT_GT(speed, 0.4);
+  EXPECT_LT(rms, 0.01);
+  EXPECT_LT(worst, 0.05);
+}
+
+TEST(EstimatorSim, DrivingWithTron1NoiseStaysCloseToTheTruth) {
+  Rig r(true);
+  const Errors e = r.run(10.0, 0.0, [&](double t) { driveCommand(*r.ctrl, t); });
+  report("driving 0.5 m/s + 0.5 rad/s, tron1 noise", e);
+  EXPECT_LT(e.rms_velocity_mps, 0.05);
+  EXPECT_LT(e.rms_height_m, 0.01);
+  EXPECT_LT(e.rms_tilt_rad, 0.01);
+  EXPECT_LT(e.xy_drift_m_per_min, 0.5);
+  EXPECT_LT(e.yaw_drift_rad_per_min, 0.05);
+  EXPECT_GT(e.used[0] + e.used[1], 0.95 * (e.used[0] + e.used[1] + e.rejected[0] + e.rejected[1]));
+}
+
+TEST(EstimatorSim, OneWheelSwingLeavesTheOtherToMeasure) {
+  Rig r(true);
+  const Errors e = r.run(6.0, 0.0, [&](double t) {
+    driveCommand(*r.ctrl, t);
+    r.in.modes[0] = ContactMode::Swing;  // told the left wheel is in the air
+  });
+  report("left wheel scheduled as swing", e);
+  EXPECT_EQ(e.used[0] + e.rejected[0], 0);
+  EXPECT_EQ(r.est->output().contact_trust[0], 0.0);
+  EXPECT_LT(e.rms_velocity_mps, 0.08);
+  EXPECT_LT(e.rms_height_m, 0.015);
+}
+
+TEST(EstimatorSim, LateralStepWithTheScheduleKeepsTheVelocityBounded) {
+  Rig r(true);
+  const Errors e = r.run(5.0, 0.0, [&](double) {
+    LocomotionCommand c;
+    c.step.wheel = 0;
+    c.step.lift_time_s = 2.0;
+    c.step.touchdown_time_s = 2.3;
+    c.step.lateral_offset_m = 0.08;
+    r.ctrl->setCommand(c);
+  });
+  report("lateral step of the left wheel", e);
+  EXPECT_LT(e.rms_velocity_mps, 0.05);
+  EXPECT_LT(e.max_velocity_error_mps, 0.3);
+  EXPECT_LT(e.rms_height_m, 0.015);
+}
+
+TEST(EstimatorSim, SlippingWheelIsRejectedAndTheVelocityStaysBounded) {
+  Rig r(true);
+  mjModel* m = r.sim->model();
+  const int pair = mj_name2id(m, mjOBJ_PAIR, "wheel_L_ground");
+  ASSERT_GE(pair, 0);
+  WheelOdometry odo(r.robot, r.cfg.wbc.wheel_frames, r.cfg.wbc.wheel_radius_m);
+  long rejected_slip = 0, steps_slip = 0;
+  double worst_slip = 0.0;
+  const Errors e = r.run(8.0, 0.0, [&](double t) {
+    driveCommand(*r.ctrl, t);
+    const bool slippery = t > 3.0 && t < 6.0;  // the left wheel on ice for 3 s
+    m->pair_friction[5 * pair] = m->pair_friction[5 * pair + 1] = slippery ? 0.02 : 0.8;
+    if (slippery) {
+      ++steps_slip;
+      rejected_slip += !r.est->output().wheel_used[0];
+      r.sim->trueState(r.q, r.v);
+      // the true slip: velocity of the left wheel's contact point
+      odo.compute(r.q, r.v);
+      worst_slip = std::max(worst_slip, (odo.baseVelocity(0) - r.v.head<3>()).norm());
+    }
+  });
+  report("left wheel on ice (friction 0.02) for 3 s", e);
+  std::printf("slip up to %.3f m/s; left wheel rejected in %ld of %ld steps on ice\n", worst_slip,
+              rejected_slip, steps_slip);
+  EXPECT_GT(worst_slip, 0.1) << "the wheel did not slip: the test proves nothing";
+  EXPECT_GT(rejected_slip, 0);
+  EXPECT_LT(e.rms_velocity_mps, 0.08);
+  EXPECT_LT(e.max_velocity_error_mps, 0.3);
+}
+
+TEST(EstimatorSim, ClosedLoopOnTheEstimateDrives) {
+  const rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
+  const LocomotionConfig cfg = LocomotionConfig::tron1();
+  sim::MujocoSimConfig sim_cfg;
+  sim_cfg.noise = sim::SensorNoise::tron1();
+  sim::MujocoSim sim(sim::sceneFile("scene_flat.xml"), robot, sim_cfg);
+  sim.reset(sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
+  LocomotionController ctrl(robot, rbd::trbParams(robot), cfg);
+  sim::ClosedLoopConfig loop_cfg;
+  loop_cfg.use_estimator = true;
+  sim::ClosedLoopRunner loop(sim, ctrl, loop_cfg);
+  ASSERT_NE(loop.estimator(), nullptr);
+  Eigen::VectorXd q(robot.nq()), v(robot.nv());
+  double se_v = 0.0, se_w = 0.0, min_z = 1.0;
+  long n = 0;
+  loop.run(10.0, [&] {
+    const double t = sim.time();
+    driveCommand(ctrl, t);
+    sim.trueState(q, v);
+    min_z = std::min(min_z, q[2]);
+    if (t < 2.5) return;
+    const sim::TorsoMotion mo = sim::torsoMotion(q, v);
+    se_v += std::pow(mo.forward_speed_mps - 0.5, 2);
+    se_w += std::pow(mo.omega_W.z() - 0.5, 2);
+    ++n;
+  });
+  const double rmse_v = std::sqrt(se_v / n), rmse_w = std::sqrt(se_w / n);
+  std::printf("closed loop on the estimate: RMSE forward %.3f m/s, yaw rate %.3f rad/s\n", rmse_v,
+              rmse_w);
+  RecordProperty("rmse_forward_mps", std::to_string(rmse_v));
+  RecordProperty("rmse_yaw_radps", std::to_string(rmse_w));
+  EXPECT_GT(min_z, 0.6) << "fell";
+  EXPECT_LT(rmse_v, 0.1);
+  EXPECT_LT(rmse_w, 0.15);
+  EXPECT_EQ(ctrl.stats().wbc_failures, 0);
+  EXPECT_EQ(loop.estimator()->output().rejected_inputs, 0);
+}
+
+}  // namespace
+}  // namespace pedi
