@@ -3,6 +3,10 @@
 // fast forward acceleration, as one scripted command profile.
 //
 //   velocity_tracking [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay]
+//                     [--estimator]
+//
+// --estimator: the controllers run on the state estimator (docs/estimation.md) fed by the
+// simulated sensors with SensorNoise::tron1(), instead of on the true state.
 //
 // Prints the RMSE of forward speed and yaw rate per segment and writes DIR/velocity_tracking.csv,
 // DIR/velocity_tracking.png (desired vs measured, segments shaded, as Fig. 2), DIR/path.png and
@@ -102,6 +106,7 @@ int main(int argc, char** argv) {
   std::string out_dir = "out/velocity_tracking";
   pedi::LocomotionConfig cfg = pedi::LocomotionConfig::tron1();
   pedi::sim::ClosedLoopConfig loop_cfg;
+  pedi::sim::MujocoSimConfig sim_cfg;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc)
@@ -114,17 +119,20 @@ int main(int argc, char** argv) {
       loop_cfg.planner_thread = true;
     else if (a == "--measured-delay")
       loop_cfg.delay_from_solve_time = true;
+    else if (a == "--estimator")
+      loop_cfg.use_estimator = true, sim_cfg.noise = pedi::sim::SensorNoise::tron1();
     else {
       std::fprintf(
           stderr,
-          "usage: %s [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay]\n",
+          "usage: %s [--out DIR] [--nmpc-rate HZ] [--rti] [--planner-thread] [--measured-delay] "
+          "[--estimator]\n",
           argv[0]);
       return 2;
     }
   }
   const auto robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
   const pedi::TrbParams params = pedi::rbd::trbParams(robot);
-  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_cones.xml"), robot);
+  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_cones.xml"), robot, sim_cfg);
   sim.reset(
       pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
   const Profile prof;
@@ -145,9 +153,11 @@ int main(int argc, char** argv) {
       "velocity_tracking: spin %.1f rad/s, weave %.1f m/s around two cones %.2f m apart, "
       "accelerate to %.1f m/s\n",
       Profile::kSpinRate, Profile::kWeaveSpeed, (cone2 - cone1).norm(), Profile::kTopSpeed);
-  std::printf("NMPC %.0f Hz (%s%s), WBC 800 Hz, state 1 kHz, physics %.2f ms\n", cfg.nmpc_rate_hz,
-              cfg.use_rti ? "real-time iterations" : "warm-started solves",
-              loop_cfg.planner_thread ? ", own thread" : "", 1e3 * sim.physicsDt());
+  std::printf("NMPC %.0f Hz (%s%s), WBC 800 Hz, state 1 kHz (%s), physics %.2f ms\n",
+              cfg.nmpc_rate_hz, cfg.use_rti ? "real-time iterations" : "warm-started solves",
+              loop_cfg.planner_thread ? ", own thread" : "",
+              loop_cfg.use_estimator ? "estimator, tron1 sensor noise" : "true state",
+              1e3 * sim.physicsDt());
   pedi::sim::CsvLog log(out_dir + "/velocity_tracking.csv",
                         {"t", "segment", "v_des", "v", "w_des", "w", "x", "y", "z", "pitch", "yaw",
                          "nmpc_iterations", "nmpc_ms", "nmpc_ok", "wbc_ok"});

@@ -21,7 +21,9 @@
 namespace pedi {
 namespace {
 
-/// Errors of the estimate against the truth over a run (from `from_s` on).
+/// Errors of the estimate against the truth over a run (from `from_s` on; the drift over the
+/// whole run). The robot starts 1 mm above the ground and drops onto it in the first 15 ms, so
+/// the statistics start at 0.1 s.
 struct Errors {
   double rms_velocity_mps = 0.0;  ///< |v_est - v_true|, base linear velocity in W
   double rms_height_m = 0.0;
@@ -78,7 +80,7 @@ struct Rig {
       const EstimatorOutput& o = est->update(in);
       sim->trueState(q, v);
       for (int i = 0; i < 2; ++i) {
-        if (in.modes[i] == ContactMode::Swing) continue;
+        if (in.modes[i] == ContactMode::Swing || t < t0 + from_s) continue;
         ++(o.wheel_used[i] ? e.used[i] : e.rejected[i]);
       }
       const Eigen::Matrix3d Rt = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).toRotationMatrix();
@@ -135,7 +137,9 @@ TEST(EstimatorSim, StandingWithoutNoiseMatchesTheTruth) {
   report("standing, no noise", e);
   EXPECT_LT(e.rms_velocity_mps, 2e-3);
   EXPECT_LT(e.rms_height_m, 3e-3);  // MuJoCo's soft contact: the wheel sinks ~1 mm
-  EXPECT_LT(e.rms_tilt_rad, 1e-9);
+  // MuJoCo computes the sensors at the start of a physics step, 0.25 ms before the state that
+  // trueState() returns after it: a small lag, not an estimator error.
+  EXPECT_LT(e.rms_tilt_rad, 1e-4);
   EXPECT_LT((r.est->output().state.q.head<2>() - r.q.head<2>()).norm(), 2e-3);
   EXPECT_EQ(r.est->output().state.q.tail(r.robot.numJoints()), r.q.tail(r.robot.numJoints()));
   EXPECT_EQ(e.rejected[0] + e.rejected[1], 0);
@@ -144,33 +148,45 @@ TEST(EstimatorSim, StandingWithoutNoiseMatchesTheTruth) {
 TEST(EstimatorSim, RollingVelocityEqualsTheTrueBaseVelocityWhileDriving) {
   Rig r(false);
   WheelOdometry odo(r.robot, r.cfg.wbc.wheel_frames, r.cfg.wbc.wheel_radius_m);
-  double se = 0.0, worst = 0.0, speed = 0.0;
-  long n = 0;
-  r.run(5.0, 0.0, [&](double t) {
-    driveCommand(*r.ctrl, t);
-    if (t < 2.0) return;
+  // [0] straight at 0.5 m/s (2-4 s), [1] also turning at 0.5 rad/s (5.5-7 s)
+  double se[2] = {0, 0}, worst[2] = {0, 0}, speed = 0.0;
+  long n[2] = {0, 0};
+  r.run(7.0, 0.0, [&](double t) {
+    const double ramp = std::clamp((t - 0.5) / 1.0, 0.0, 1.0);
+    LocomotionCommand c;
+    c.forward_speed_mps = 0.5 * ramp;
+    c.yaw_rate_radps = 0.5 * std::clamp(t - 4.0, 0.0, 1.0);
+    r.ctrl->setCommand(c);
+    const int phase = t >= 2.0 && t < 4.0 ? 0 : t >= 5.5 ? 1 : -1;
+    if (phase < 0) return;
     r.sim->trueState(r.q, r.v);
     odo.compute(r.q, r.v);
     for (int i = 0; i < 2; ++i) {
       const double e = (odo.baseVelocity(i) - r.v.head<3>()).norm();
-      se += e * e;
-      worst = std::max(worst, e);
-      ++n;
+      se[phase] += e * e;
+      worst[phase] = std::max(worst[phase], e);
+      ++n[phase];
     }
     speed = std::max(speed, r.v.head<2>().norm());
   });
-  const double rms = std::sqrt(se / n);
-  std::printf("rolling velocity vs truth at up to %.2f m/s: RMS %.4f m/s, max %.4f m/s\n", speed,
-              rms, worst);
-  RecordProperty("rms_mps", std::to_string(rms));
+  const double rms0 = std::sqrt(se[0] / n[0]), rms1 = std::sqrt(se[1] / n[1]);
+  std::printf("rolling velocity vs truth: straight RMS %.4f m/s (max %.4f), turning RMS %.4f m/s "
+              "(max %.4f), speed up to %.2f m/s\n",
+              rms0, worst[0], rms1, worst[1], speed);
+  RecordProperty("rms_straight_mps", std::to_string(rms0));
+  RecordProperty("rms_turning_mps", std::to_string(rms1));
   EXPECT_GT(speed, 0.4);
-  EXPECT_LT(rms, 0.01);
-  EXPECT_LT(worst, 0.05);
+  EXPECT_LT(rms0, 0.01);
+  EXPECT_LT(worst[0], 0.05);
+  // Turning, a 5 cm wide wheel scrubs: its edge, where MuJoCo puts the contact, moves at
+  // yaw rate x half width = 0.5 x 0.025 m/s relative to the centre plane the model rolls on.
+  EXPECT_LT(rms1, 0.02);
+  EXPECT_LT(worst[1], 0.05);
 }
 
 TEST(EstimatorSim, DrivingWithTron1NoiseStaysCloseToTheTruth) {
   Rig r(true);
-  const Errors e = r.run(10.0, 0.0, [&](double t) { driveCommand(*r.ctrl, t); });
+  const Errors e = r.run(10.0, 0.1, [&](double t) { driveCommand(*r.ctrl, t); });
   report("driving 0.5 m/s + 0.5 rad/s, tron1 noise", e);
   EXPECT_LT(e.rms_velocity_mps, 0.05);
   EXPECT_LT(e.rms_height_m, 0.01);
@@ -182,7 +198,7 @@ TEST(EstimatorSim, DrivingWithTron1NoiseStaysCloseToTheTruth) {
 
 TEST(EstimatorSim, OneWheelSwingLeavesTheOtherToMeasure) {
   Rig r(true);
-  const Errors e = r.run(6.0, 0.0, [&](double t) {
+  const Errors e = r.run(6.0, 0.1, [&](double t) {
     driveCommand(*r.ctrl, t);
     r.in.modes[0] = ContactMode::Swing;  // told the left wheel is in the air
   });
@@ -195,7 +211,7 @@ TEST(EstimatorSim, OneWheelSwingLeavesTheOtherToMeasure) {
 
 TEST(EstimatorSim, LateralStepWithTheScheduleKeepsTheVelocityBounded) {
   Rig r(true);
-  const Errors e = r.run(5.0, 0.0, [&](double) {
+  const Errors e = r.run(5.0, 0.1, [&](double) {
     LocomotionCommand c;
     c.step.wheel = 0;
     c.step.lift_time_s = 2.0;
@@ -217,7 +233,7 @@ TEST(EstimatorSim, SlippingWheelIsRejectedAndTheVelocityStaysBounded) {
   WheelOdometry odo(r.robot, r.cfg.wbc.wheel_frames, r.cfg.wbc.wheel_radius_m);
   long rejected_slip = 0, steps_slip = 0;
   double worst_slip = 0.0;
-  const Errors e = r.run(8.0, 0.0, [&](double t) {
+  const Errors e = r.run(8.0, 0.1, [&](double t) {
     driveCommand(*r.ctrl, t);
     const bool slippery = t > 3.0 && t < 6.0;  // the left wheel on ice for 3 s
     m->pair_friction[5 * pair] = m->pair_friction[5 * pair + 1] = slippery ? 0.02 : 0.8;
