@@ -28,7 +28,8 @@ void StateEstimatorConfig::validate() const {
   require(nonNegative(joint_velocity_std_radps), "joint_velocity_std_radps must be >= 0");
   require(positive(attitude_time_constant_s), "attitude_time_constant_s must be positive");
   require(nonNegative(yaw_time_constant_s), "yaw_time_constant_s must be >= 0");
-  require(positive(acceleration_process_std_mps2), "acceleration_process_std_mps2 must be positive");
+  require(positive(acceleration_process_std_mps2),
+          "acceleration_process_std_mps2 must be positive");
   require(positive(rolling_velocity_std_mps), "rolling_velocity_std_mps must be positive");
   require(positive(object_velocity_std_factor), "object_velocity_std_factor must be positive");
   require(positive(contact_height_std_m), "contact_height_std_m must be positive");

@@ -13,7 +13,8 @@ Eigen::Vector3d quatLog(const Eigen::Quaterniond& q) {
   const double s = q.vec().norm();
   if (s < 1e-12) return 2.0 * q.vec();
   const double w = q.w() >= 0.0 ? q.w() : -q.w();
-  const Eigen::Vector3d u = q.w() >= 0.0 ? Eigen::Vector3d(q.vec() / s) : Eigen::Vector3d(-q.vec() / s);
+  const Eigen::Vector3d u =
+      q.w() >= 0.0 ? Eigen::Vector3d(q.vec() / s) : Eigen::Vector3d(-q.vec() / s);
   return 2.0 * std::atan2(s, w) * u;
 }
 
@@ -135,9 +136,8 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
 
   const double g2 = cfg_.gyro_std_radps * cfg_.gyro_std_radps;
   const double e2 = cfg_.joint_velocity_std_radps * cfg_.joint_velocity_std_radps;
-  const double alpha = cfg_.trust_time_constant_s > 0.0 && dt > 0.0
-                           ? dt / (cfg_.trust_time_constant_s + dt)
-                           : 1.0;
+  const double alpha =
+      cfg_.trust_time_constant_s > 0.0 && dt > 0.0 ? dt / (cfg_.trust_time_constant_s + dt) : 1.0;
   for (int i = 0; i < 2; ++i) {
     out_.wheel_used[i] = false;
     out_.velocity_nis[i] = 0.0;

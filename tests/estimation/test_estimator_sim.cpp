@@ -84,9 +84,9 @@ struct Rig {
         ++(o.wheel_used[i] ? e.used[i] : e.rejected[i]);
       }
       const Eigen::Matrix3d Rt = Eigen::Quaterniond(q[3], q[4], q[5], q[6]).toRotationMatrix();
-      const Eigen::Matrix3d Re = Eigen::Quaterniond(o.state.q[3], o.state.q[4], o.state.q[5],
-                                                    o.state.q[6])
-                                     .toRotationMatrix();
+      const Eigen::Matrix3d Re =
+          Eigen::Quaterniond(o.state.q[3], o.state.q[4], o.state.q[5], o.state.q[6])
+              .toRotationMatrix();
       const double ev = (o.state.v.head<3>() - v.head<3>()).norm();
       if (t >= t0 + from_s) {
         se_v += ev * ev;
@@ -170,9 +170,10 @@ TEST(EstimatorSim, RollingVelocityEqualsTheTrueBaseVelocityWhileDriving) {
     speed = std::max(speed, r.v.head<2>().norm());
   });
   const double rms0 = std::sqrt(se[0] / n[0]), rms1 = std::sqrt(se[1] / n[1]);
-  std::printf("rolling velocity vs truth: straight RMS %.4f m/s (max %.4f), turning RMS %.4f m/s "
-              "(max %.4f), speed up to %.2f m/s\n",
-              rms0, worst[0], rms1, worst[1], speed);
+  std::printf(
+      "rolling velocity vs truth: straight RMS %.4f m/s (max %.4f), turning RMS %.4f m/s "
+      "(max %.4f), speed up to %.2f m/s\n",
+      rms0, worst[0], rms1, worst[1], speed);
   RecordProperty("rms_straight_mps", std::to_string(rms0));
   RecordProperty("rms_turning_mps", std::to_string(rms1));
   EXPECT_GT(speed, 0.4);

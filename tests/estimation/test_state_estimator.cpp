@@ -17,7 +17,8 @@ namespace pedi {
 namespace {
 
 const rbd::RobotModel& tron1() {
-  static const rbd::RobotModel m = rbd::RobotModel::fromUrdfFile(std::string(PEDI_SOURCE_DIR) + "/models/tron1/tron1.urdf");
+  static const rbd::RobotModel m =
+      rbd::RobotModel::fromUrdfFile(std::string(PEDI_SOURCE_DIR) + "/models/tron1/tron1.urdf");
   return m;
 }
 

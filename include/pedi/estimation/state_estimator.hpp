@@ -55,11 +55,11 @@ class StateEstimator {
   StateEstimatorConfig cfg_;
   WheelOdometry odo_;
   EstimatorOutput out_;
-  Eigen::VectorXd q_, v_;                  ///< kinematics input (estimate + sensors)
-  Eigen::Matrix<double, 6, 1> x_;          ///< [p_B; v_B] (W)
+  Eigen::VectorXd q_, v_;          ///< kinematics input (estimate + sensors)
+  Eigen::Matrix<double, 6, 1> x_;  ///< [p_B; v_B] (W)
   Eigen::Matrix<double, 6, 6> P_;
   Eigen::Vector4d quat_ = Eigen::Vector4d(1, 0, 0, 0);  ///< w, x, y, z
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Jrest_;    ///< workspace 3 x (nv - 3)
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jrest_;      ///< workspace 3 x (nv - 3)
   double t_last_ = 0.0;
   bool started_ = false;  ///< a first valid sample has set the orientation and time
 };
