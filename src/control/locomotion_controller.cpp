@@ -36,7 +36,8 @@ LocomotionConfig LocomotionConfig::tron1() {
 
 LocomotionController::LocomotionController(const rbd::RobotModel& robot, const TrbParams& params,
                                            const LocomotionConfig& config)
-    : params_(params),
+    : robot_(robot),
+      params_(params),
       cfg_(config),
       mapping_(robot, params, config.wbc),
       mapping_hold_(robot, params, config.wbc) {

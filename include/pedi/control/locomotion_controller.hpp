@@ -132,6 +132,7 @@ class LocomotionController {
   void plannerLoop();
   void holdPose(const WbcState& state);
 
+  const rbd::RobotModel& robot_;
   TrbParams params_;
   LocomotionConfig cfg_;
   std::unique_ptr<Nmpc> nmpc_;
