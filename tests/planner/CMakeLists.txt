@@ -1,0 +1,1 @@
+pedi_add_gtest(test_planner SOURCES test_scooting_transcription.cpp test_scooting_planner.cpp)
