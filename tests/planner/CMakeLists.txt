@@ -1,1 +1,2 @@
 pedi_add_gtest(test_planner SOURCES test_scooting_transcription.cpp test_scooting_planner.cpp)
+pedi_add_gtest(test_planner_timing SOURCES test_cycle_timing.cpp)

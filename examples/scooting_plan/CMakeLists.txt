@@ -1,0 +1,1 @@
+pedi_add_example(scooting_plan SOURCES main.cpp)
