@@ -5,3 +5,5 @@ pedi_add_gtest(test_nmpc_robustness SOURCES test_nmpc_robustness.cpp LIBS pedi_t
 pedi_add_gtest(test_nmpc_hessian SOURCES test_nmpc_hessian.cpp)
 pedi_add_gtest(test_nmpc_threads SOURCES test_nmpc_threads.cpp)
 pedi_add_gtest(test_nmpc_chord SOURCES test_nmpc_chord.cpp)
+# the Riccati IPM's iterates, bitwise, against recorded values
+pedi_add_gtest(test_riccati_bitwise SOURCES test_riccati_bitwise.cpp)
