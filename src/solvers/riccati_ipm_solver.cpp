@@ -54,7 +54,11 @@ __attribute__((always_inline)) inline void multiAxpyPass(int n, const double* a,
   double c[M];
   const double* p[M];
   for (int t = 0; t < M; ++t) c[t] = a[t], p[t] = x[t] + off;
+#if defined(__clang__)
+#pragma clang loop vectorize(assume_safety)
+#else
 #pragma GCC ivdep
+#endif
   for (int i = 0; i < n; ++i) y[i] = src[i] + pairwiseSum<M>(c, p, i);
 }
 
@@ -118,14 +122,22 @@ inline void multiAxpy(int n, int m, const double* a, const double* const* x, dou
   multiAxpyFrom(n, m, a, x, y, y, off);
 }
 
+// Two-source shuffle of 4-double vectors: __builtin_shufflevector (Clang, GCC >= 12) or
+// __builtin_shuffle (older GCC).
+typedef double V4 __attribute__((vector_size(32)));
+#if defined(__clang__) || __GNUC__ >= 12
+#define PEDI_SHUFFLE4(a, b, i0, i1, i2, i3) __builtin_shufflevector(a, b, i0, i1, i2, i3)
+#else
+typedef long long M4 __attribute__((vector_size(32)));
+#define PEDI_SHUFFLE4(a, b, i0, i1, i2, i3) __builtin_shuffle(a, b, M4{i0, i1, i2, i3})
+#endif
+
 // dst(j, i) = src(i, j) for i < rows, j < cols (both column-major, leading dimensions lds, ldd),
 // in 4 x 4 blocks of register shuffles: a scalar transpose makes one strided access per entry,
-// which cost ~1.5 cycles an entry in the recursion (GCC vector extensions, so the default clone
+// which cost ~1.5 cycles an entry in the recursion (vector extensions, so the default clone
 // gets SSE2 pairs).
 PEDI_HOT_CLONES void transposeInto(int rows, int cols, const double* src, int lds, double* dst,
                                    int ldd) {
-  typedef double V4 __attribute__((vector_size(32)));
-  typedef long long M4 __attribute__((vector_size(32)));
   int j = 0;
   for (; j + 4 <= cols; j += 4) {
     const double* c = src + static_cast<std::ptrdiff_t>(j) * lds;
@@ -136,13 +148,12 @@ PEDI_HOT_CLONES void transposeInto(int rows, int cols, const double* src, int ld
       std::memcpy(&r1, c + lds + i, sizeof r1);
       std::memcpy(&r2, c + 2 * lds + i, sizeof r2);
       std::memcpy(&r3, c + 3 * lds + i, sizeof r3);
-      const V4 t0 = __builtin_shuffle(r0, r1, M4{0, 4, 2, 6});
-      const V4 t1 = __builtin_shuffle(r0, r1, M4{1, 5, 3, 7});
-      const V4 t2 = __builtin_shuffle(r2, r3, M4{0, 4, 2, 6});
-      const V4 t3 = __builtin_shuffle(r2, r3, M4{1, 5, 3, 7});
-      const V4 o[4] = {
-          __builtin_shuffle(t0, t2, M4{0, 1, 4, 5}), __builtin_shuffle(t1, t3, M4{0, 1, 4, 5}),
-          __builtin_shuffle(t0, t2, M4{2, 3, 6, 7}), __builtin_shuffle(t1, t3, M4{2, 3, 6, 7})};
+      const V4 t0 = PEDI_SHUFFLE4(r0, r1, 0, 4, 2, 6);
+      const V4 t1 = PEDI_SHUFFLE4(r0, r1, 1, 5, 3, 7);
+      const V4 t2 = PEDI_SHUFFLE4(r2, r3, 0, 4, 2, 6);
+      const V4 t3 = PEDI_SHUFFLE4(r2, r3, 1, 5, 3, 7);
+      const V4 o[4] = {PEDI_SHUFFLE4(t0, t2, 0, 1, 4, 5), PEDI_SHUFFLE4(t1, t3, 0, 1, 4, 5),
+                       PEDI_SHUFFLE4(t0, t2, 2, 3, 6, 7), PEDI_SHUFFLE4(t1, t3, 2, 3, 6, 7)};
       for (int r = 0; r < 4; ++r)
         std::memcpy(dst + static_cast<std::ptrdiff_t>(i + r) * ldd + j, &o[r], sizeof o[r]);
     }
