@@ -159,9 +159,7 @@ Nmpc::Nmpc(const TrbParams& params, const NmpcConfig& config) : params_(params),
     o.max_iterations = cfg_.max_iterations;
     o.tol = cfg_.tol;
     o.time_limit_s = cfg_.time_limit_s;
-    auto s = std::make_unique<ocp::RiccatiIpmSolver>(P, o);
-    riccati_ = s.get();
-    solver_ = std::move(s);
+    solver_ = std::make_unique<ocp::RiccatiIpmSolver>(P, o);
   } else {
     ocp::IpoptOcpOptions o = cfg_.ipopt;
     o.max_iterations = cfg_.max_iterations;
@@ -383,7 +381,7 @@ void Nmpc::applyWarmStart() {
       }
     }
     solver_->setInitialGuess(guess_);
-    if (riccati_) riccati_->shiftCurvature();
+    solver_->markGuessShifted();
   }
   sol_.stats.warm_started = true;
 }
@@ -470,6 +468,7 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
         break;
       case ocp::SolverStatus::NumericalFailure:
       case ocp::SolverStatus::InvalidInput:
+      case ocp::SolverStatus::NotSupported:
         fallback(NmpcStatus::SolverFailed, ocp::toString(s));
         break;
     }
@@ -493,17 +492,17 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
 
 NmpcStatus Nmpc::prepare(const NmpcReference& ref, const ContactSchedule& schedule) {
   prepared_ = false;
-  if (!riccati_) return NmpcStatus::NotPrepared;
+  if (!solver_->supportsRealTimeIteration()) return NmpcStatus::NotPrepared;
   if (!checkReference(ref)) return NmpcStatus::InvalidReference;
   if (checkSchedule(schedule) != NmpcStatus::Solved) return NmpcStatus::InvalidSchedule;
   loadProblem(ref, schedule);
   if (!have_solution_ || cfg_.warm_start == NmpcWarmStart::Cold) {
-    riccati_->reset();
+    solver_->reset();
     problem_->x0 = ref.x[0];
   } else if (cfg_.warm_start == NmpcWarmStart::Shift) {
-    riccati_->shift();  // shifts the slacks too, which prepare() does not recompute
+    solver_->shift();  // shifts the slacks too, which prepare() does not recompute
   }
-  const ocp::SolverStatus s = riccati_->prepare();
+  const ocp::SolverStatus s = solver_->prepare();
   if (s != ocp::SolverStatus::Solved) return NmpcStatus::SolverFailed;
   prepared_ = true;
   return NmpcStatus::Solved;
@@ -512,14 +511,14 @@ NmpcStatus Nmpc::prepare(const NmpcReference& ref, const ContactSchedule& schedu
 const NmpcSolution& Nmpc::feedback(const Eigen::Ref<const VectorXd>& x0) {
   const auto t0 = Clock::now();
   sol_.stats = NmpcStats{};
-  if (!prepared_ || !riccati_) {
+  if (!prepared_) {
     fallback(NmpcStatus::NotPrepared, "feedback() without a successful prepare()");
   } else if (x0.size() != nx_ || !x0.allFinite()) {
     fallback(NmpcStatus::InvalidState, "x0 has the wrong size or is not finite");
   } else {
-    const ocp::SolverStatus s = riccati_->feedback(x0);
+    const ocp::SolverStatus s = solver_->feedback(x0);
     bool finite = true;
-    for (const auto& v : riccati_->solution().u) finite = finite && v.allFinite();
+    for (const auto& v : solver_->solution().u) finite = finite && v.allFinite();
     if (s == ocp::SolverStatus::Solved && finite)
       copySolution(NmpcStatus::RtiStep, "real-time iteration");
     else
@@ -527,7 +526,7 @@ const NmpcSolution& Nmpc::feedback(const Eigen::Ref<const VectorXd>& x0) {
     sol_.stats.solver_status = s;
     sol_.stats.iterations = 1;
     sol_.stats.warm_started = true;
-    sol_.stats.solver_time_s = riccati_->stats().solve_time_s;
+    sol_.stats.solver_time_s = solver_->stats().solve_time_s;
   }
   prepared_ = false;
   sol_.stats.solve_time_s = since(t0);

@@ -15,7 +15,6 @@
 namespace pedi::ocp {
 
 namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr double kIpoptInf = 2e19;
 using Eigen::MatrixXd;
 using Eigen::VectorXd;
@@ -589,6 +588,10 @@ void IpoptOcpSolver::setInitialGuess(const OcpSolution& g) {
   impl_->have_duals = duals;
 }
 void IpoptOcpSolver::shift() { impl_->shift(); }
+SolverStatus IpoptOcpSolver::prepare() { return SolverStatus::NotSupported; }
+SolverStatus IpoptOcpSolver::feedback(const Eigen::Ref<const Eigen::VectorXd>&) {
+  return SolverStatus::NotSupported;
+}
 const OcpSolution& IpoptOcpSolver::solution() const { return impl_->sol; }
 const SolverStats& IpoptOcpSolver::stats() const { return impl_->st; }
 SolverStatus IpoptOcpSolver::status() const { return impl_->status; }

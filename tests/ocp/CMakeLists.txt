@@ -1,4 +1,6 @@
 pedi_add_gtest(test_ocp_riccati SOURCES test_ocp_riccati.cpp)
+# the solver's test hooks are internal (src/solvers/riccati/testing.hpp)
+target_include_directories(test_ocp_riccati PRIVATE ${PROJECT_SOURCE_DIR}/src)
 pedi_add_gtest(test_ocp_vs_ipopt SOURCES test_ocp_vs_ipopt.cpp)
 pedi_add_gtest(test_ocp_robustness SOURCES test_ocp_robustness.cpp)
 pedi_add_gtest(test_ocp_alloc SOURCES test_ocp_alloc.cpp LIBS pedi_test_alloc)

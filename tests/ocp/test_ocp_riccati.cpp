@@ -6,6 +6,7 @@
 
 #include "ocp/ocp_test_problems.hpp"
 #include "pedi/solvers/riccati_ipm_solver.hpp"
+#include "solvers/riccati/testing.hpp"
 
 using namespace pedi::ocp;
 using namespace pedi::ocp::testing;
@@ -130,7 +131,7 @@ void checkNewtonStep(OcpProblem& p, bool multipliers, bool eliminate_in_condensa
   RiccatiIpmSolver solver(p);
   solver.setInitialGuess(perturbedGuess(p, 3));
   NewtonSystemDump d;
-  ASSERT_TRUE(solver.debugNewtonStep(0.1, d, eliminate_in_condensation));
+  ASSERT_TRUE(RiccatiIpmTesting::newtonStep(solver, 0.1, d, eliminate_in_condensation));
   std::vector<Eigen::VectorXd> dx, du, lam, mu;
   denseKkt(d, p.N(), p.nx(), p.nu(), dx, du, lam, mu);
   double scale = 1.0;
@@ -188,8 +189,8 @@ void checkChordStep(OcpProblem& p) {
   OcpSolution guess = perturbedGuess(p, 5);
   solver.setInitialGuess(guess);
   NewtonSystemDump newton, chord;
-  ASSERT_TRUE(solver.debugNewtonStep(0.1, newton));
-  ASSERT_TRUE(solver.debugChordStep(0.1, chord));
+  ASSERT_TRUE(RiccatiIpmTesting::newtonStep(solver, 0.1, newton));
+  ASSERT_TRUE(RiccatiIpmTesting::chordStep(solver, 0.1, chord));
   EXPECT_LE(stepDifference(newton, chord, p.N()), 1e-10) << "chord at the factorisation point";
 
   // another point (other multipliers too): the factorisation's matrices, the new residuals
@@ -199,7 +200,7 @@ void checkChordStep(OcpProblem& p) {
     guess.lam[k] = Eigen::VectorXd::Random(p.nx());
   }
   solver.setInitialGuess(guess);
-  ASSERT_TRUE(solver.debugChordStep(0.1, chord));
+  ASSERT_TRUE(RiccatiIpmTesting::chordStep(solver, 0.1, chord));
   double dh = 0.0;
   for (int k = 0; k <= p.N(); ++k) {
     EXPECT_LE((chord.H[k] - newton.H[k]).lpNorm<Eigen::Infinity>(), 0.0) << "H stage " << k;
@@ -336,8 +337,8 @@ TEST(RiccatiIpm, SparseDynamicsProductsEqualDense) {
     sparse_opt.sparse_dynamics_density = 1.01;  // sparse whenever a pattern is given
     RiccatiIpmSolver dense(p, dense_opt), sparse(p, sparse_opt);
     NewtonSystemDump a, b;
-    ASSERT_TRUE(dense.debugNewtonStep(1e-2, a));
-    ASSERT_TRUE(sparse.debugNewtonStep(1e-2, b));
+    ASSERT_TRUE(RiccatiIpmTesting::newtonStep(dense, 1e-2, a));
+    ASSERT_TRUE(RiccatiIpmTesting::newtonStep(sparse, 1e-2, b));
     double d = 0.0, s = 1.0;
     for (int k = 0; k <= p.N(); ++k) {
       d = std::max({d, (a.dx[k] - b.dx[k]).lpNorm<Eigen::Infinity>(),

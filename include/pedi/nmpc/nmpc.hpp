@@ -151,7 +151,6 @@ class Nmpc {
   std::shared_ptr<NmpcStageModel> model_;
   std::unique_ptr<ocp::OcpProblem> problem_;
   std::unique_ptr<ocp::OcpSolver> solver_;
-  ocp::RiccatiIpmSolver* riccati_ = nullptr;  ///< solver_ when it is the Riccati back end
   NmpcTerminalWeight term_;
   Eigen::VectorXd q_diag_, r_diag_;  ///< paper weights (squared norm)
   NmpcSolution sol_;

@@ -4,6 +4,7 @@
 // Hessian as RiccatiIpmSolver: exact (cost + StageModel::constraintHessian, sparse pattern) when
 // the model provides it and exact_hessian is set, else Gauss-Newton). Ipopt stays behind a
 // pimpl; this header needs Eigen and std only.
+#include <Eigen/Core>
 #include <memory>
 #include <string>
 
@@ -33,6 +34,11 @@ class IpoptOcpSolver final : public OcpSolver {
   void reset() override;
   void setInitialGuess(const OcpSolution& guess) override;
   void shift() override;
+  /// No real-time iteration: prepare() and feedback() return SolverStatus::NotSupported and
+  /// change nothing.
+  bool supportsRealTimeIteration() const override { return false; }
+  SolverStatus prepare() override;
+  SolverStatus feedback(const Eigen::Ref<const Eigen::VectorXd>& x0) override;
   const OcpSolution& solution() const override;
   const SolverStats& stats() const override;
   SolverStatus status() const override;

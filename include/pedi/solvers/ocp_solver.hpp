@@ -14,7 +14,8 @@ enum class SolverStatus {
   TimeLimit,           ///< wall-clock limit hit; solution() holds the best iterate
   LocalInfeasibility,  ///< constraints could not be satisfied (locally infeasible problem)
   NumericalFailure,    ///< evaluation failure / factorisation breakdown / line search failure
-  InvalidInput         ///< wrong sizes, NaN/Inf data, inconsistent bounds (nothing was changed)
+  InvalidInput,        ///< wrong sizes, NaN/Inf data, inconsistent bounds (nothing was changed)
+  NotSupported         ///< the back end does not implement this call (nothing was changed)
 };
 const char* toString(SolverStatus s);
 
@@ -67,6 +68,22 @@ class OcpSolver {
   /// Shifts the stored primal-dual solution one stage forward (last stage repeated), for MPC.
   virtual void shift() = 0;
   virtual const OcpSolution& solution() const = 0;
+  /// Tells the back end that the guess set by the last setInitialGuess() is the last solution
+  /// moved one stage forward (as shift() moves it), so that what it kept of the last solve may
+  /// be reused in the next one. Default: nothing.
+  virtual void markGuessShifted() {}
+
+  /// Whether prepare() and feedback() are implemented (a real-time iteration, as acados' RTI).
+  virtual bool supportsRealTimeIteration() const = 0;
+  /// Real-time iteration, part 1, before the state is measured: linearise at the current guess
+  /// (after shift()) and factorise. SolverStatus::NotSupported where
+  /// supportsRealTimeIteration() is false.
+  virtual SolverStatus prepare() = 0;
+  /// Real-time iteration, part 2: one Newton step from the measured state x0. Requires a
+  /// successful prepare(); solution().u[0] is then the input to apply. NotSupported as
+  /// prepare().
+  virtual SolverStatus feedback(const Eigen::Ref<const Eigen::VectorXd>& x0) = 0;
+
   virtual const SolverStats& stats() const = 0;
   virtual SolverStatus status() const = 0;
   virtual OcpProblem& problem() = 0;

@@ -59,18 +59,6 @@ struct RiccatiIpmOptions : CommonSolverOptions {
   int print_level = 0;               ///< > 0: one line per iteration on stdout (not real-time)
 };
 
-/// One stage of the Newton system solved by the recursion (exported for tests / diagnostics).
-struct NewtonSystemDump {
-  std::vector<Eigen::MatrixXd> H;  ///< condensed Hessian, [u; x] order, (nu+nx)^2 (nx^2 at N)
-  std::vector<Eigen::VectorXd> h;  ///< condensed gradient
-  std::vector<Eigen::MatrixXd> A, B;
-  std::vector<Eigen::VectorXd> b;  ///< dx_{k+1} = A dx_k + B du_k + b_k
-  std::vector<Eigen::MatrixXd> Cx, Cu;
-  std::vector<Eigen::VectorXd> c;                ///< Cx dx + Cu du + c = 0 (active rows)
-  Eigen::VectorXd dx0;                           ///< dx_0 = x0 - x_0
-  std::vector<Eigen::VectorXd> dx, du, lam, mu;  ///< the recursion's solution (new multipliers)
-};
-
 class RiccatiIpmSolver final : public OcpSolver {
  public:
   using Options = RiccatiIpmOptions;
@@ -94,6 +82,8 @@ class RiccatiIpmSolver final : public OcpSolver {
   /// curvature differs from the exact one by about the last solve's last step. Cleared by
   /// setInitialGuess(), prepare() and a cold start (reset()).
   void shiftCurvature();
+  /// shiftCurvature().
+  void markGuessShifted() override { shiftCurvature(); }
   const OcpSolution& solution() const override;
   const SolverStats& stats() const override;
   SolverStatus status() const override;
@@ -105,24 +95,14 @@ class RiccatiIpmSolver final : public OcpSolver {
   /// Real-time iteration, part 1: linearise the problem at the current guess (after shift()),
   /// build the barrier-condensed Newton system with mu = options().mu_rti and run the backward
   /// Riccati recursion. Everything that does not depend on the measured state.
-  SolverStatus prepare();
+  SolverStatus prepare() override;
   /// Real-time iteration, part 2: one Newton step given the measured state x0 (forward pass and
   /// update only). Requires a successful prepare(). solution().u[0] is the input to apply.
-  SolverStatus feedback(const Eigen::Ref<const Eigen::VectorXd>& x0);
-
-  /// Test/diagnostic hook: linearises at the current guess with barrier parameter mu, runs the
-  /// recursion and copies the Newton system and its solution out (allocates; not real-time).
-  /// `eliminate_in_condensation`: the constraint rows are eliminated while condensing (as the
-  /// factorisations without evaluated curvature do), the recursion redoing it where a later
-  /// stage propagates rows; else in the recursion.
-  bool debugNewtonStep(double mu, NewtonSystemDump& out, bool eliminate_in_condensation = false);
-  /// Test/diagnostic hook: a chord step at the current guess on the factorisation made by the
-  /// last debugNewtonStep() (whose evaluation it keeps), copied out as debugNewtonStep() does;
-  /// h, b, c and dx0 are the chord step's right-hand sides, H, A, B, Cx, Cu the factorisation's.
-  /// Allocates; not real-time.
-  bool debugChordStep(double mu, NewtonSystemDump& out);
+  SolverStatus feedback(const Eigen::Ref<const Eigen::VectorXd>& x0) override;
+  bool supportsRealTimeIteration() const override { return true; }
 
  private:
+  friend struct RiccatiIpmTesting;  // test hooks (src/solvers/riccati/testing.hpp)
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
