@@ -19,6 +19,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/bench_context.hpp"
@@ -282,6 +283,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                   paired_[k + "ratio"], paired_[k + "riccati_2t_after_ipopt_p50_ms"],
                   paired_[k + "ratio_after_ipopt"]);
     }
+    threads(p50);
     targets(p50);
     std::printf("\nMean real time (Google Benchmark's, median over repetitions)\n");
     table(real_);
@@ -292,6 +294,34 @@ class SummaryReporter : public benchmark::ConsoleReporter {
   }
 
  private:
+  // Which thread count is faster here (median calls, 1t vs 2t rows), next to the default.
+  void threads(const std::map<std::string, double>& p50) {
+    auto get = [&](const std::string& k) {
+      auto it = p50.find(k);
+      return it == p50.end() ? 0.0 : it->second;
+    };
+    std::printf(
+        "\nThreads: default RiccatiIpmOptions::num_threads = %d (NmpcConfig too); %u "
+        "hardware threads here\n",
+        ocp::RiccatiIpmOptions{}.num_threads, std::thread::hardware_concurrency());
+    std::printf("%-16s %9s %9s %8s %9s %9s %8s\n", "instance", "warm_1t", "warm_2t", "faster",
+                "rti_1t", "rti_2t", "faster");
+    int faster1[2] = {0, 0}, runs[2] = {0, 0};
+    for (Instance i : kAllInstances) {
+      const double w1 = get(key("warm", i, "riccati")), w2 = get(key("warm", i, "riccati_2t"));
+      const double r1 = get(key("rti", i, "riccati")), r2 = get(key("rti", i, "riccati_2t"));
+      auto which = [](double a, double b) {
+        return a <= 0.0 || b <= 0.0 ? "-" : a <= b ? "1t" : "2t";
+      };
+      std::printf("%-16s %9.3f %9.3f %8s %9.3f %9.3f %8s\n", name(i), w1, w2, which(w1, w2), r1, r2,
+                  which(r1, r2));
+      if (w1 > 0.0 && w2 > 0.0) ++runs[0], faster1[0] += w1 <= w2;
+      if (r1 > 0.0 && r2 > 0.0) ++runs[1], faster1[1] += r1 <= r2;
+    }
+    std::printf("one thread faster on %d/%d instances warm, %d/%d RTI\n", faster1[0], runs[0],
+                faster1[1], runs[1]);
+  }
+
   // The targets (N = 25, two threads, median call) and the paper's rate, next to this
   // run's figures. On a VM whose speed drifts the absolute rows move with the machine; the
   // paired ratio does not.

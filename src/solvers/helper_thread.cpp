@@ -8,10 +8,14 @@ namespace pedi::ocp {
 
 namespace {
 thread_local int tls_stage_worker = 0;
-// How long the helper polls for new items before it sleeps: inside a solve its jobs are up to
-// about a millisecond apart, and waking a sleeping thread costs tens of microseconds (more on a
-// virtual machine whose idle CPU is halted). Between solves (an MPC period apart) it sleeps.
-constexpr auto kSpinTime = std::chrono::milliseconds(3);
+// How long the helper polls for the next job before it blocks (futex, through the condition
+// variable): inside a solve (between wake() and idle()) up to kBusySpin, as the caller's serial
+// work between two jobs takes up to a few hundred microseconds (and a job that finds the helper
+// asleep runs on the caller alone); after it, kIdleSpin. Waking a blocked helper costs the
+// caller ~4 us and the helper tens of microseconds (benchmarks/ocp/bench_helper_thread.cpp).
+constexpr auto kBusySpin = std::chrono::milliseconds(1);
+constexpr auto kIdleSpin = std::chrono::microseconds(50);
+constexpr int kPollsPerClockRead = 16;  // a pause is ~10-50 ns, a clock read ~20 ns
 }  // namespace
 
 int currentStageWorker() { return tls_stage_worker; }
@@ -77,13 +81,17 @@ void HelperThread::loop(int worker_index) {
   tls_stage_worker = worker_index;
   std::uint64_t seen = 0;  // last generation worked on
   for (;;) {
-    const auto spin_end = std::chrono::steady_clock::now() + kSpinTime;
+    const auto last_job = std::chrono::steady_clock::now();
     std::uint64_t gen = seen;
     for (int polls = 0;; ++polls) {
       gen = state_.load(std::memory_order_acquire) >> (2 * kBits);
       if (gen != seen || stop_.load(std::memory_order_relaxed)) break;
       cpuRelax();
-      if ((polls & 255) == 255 && std::chrono::steady_clock::now() > spin_end) {
+      if (polls % kPollsPerClockRead != kPollsPerClockRead - 1) continue;
+      const auto spin = active_.load(std::memory_order_relaxed)
+                            ? std::chrono::steady_clock::duration(kBusySpin)
+                            : std::chrono::steady_clock::duration(kIdleSpin);
+      if (std::chrono::steady_clock::now() - last_job > spin) {
         std::unique_lock<std::mutex> lk(m_);
         sleeping_.store(true);
         cv_.wait(lk, [&] { return stop_.load() || (state_.load() >> (2 * kBits)) != seen; });

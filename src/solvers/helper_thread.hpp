@@ -68,9 +68,14 @@ class HelperThread {
   void complete() { done_.fetch_add(1, std::memory_order_acq_rel); }
   /// Runs every item not claimed yet on the caller, then waits for those in progress.
   void finish();
-  /// Wakes a sleeping helper (an empty job) so that it is polling when the next job comes;
-  /// returns at once.
-  void wake() { publish(0, nullptr, nullptr, false); }
+  /// Starts a busy phase (a solve): wakes a sleeping helper (an empty job) and keeps it polling
+  /// between jobs, up to a bound, until idle(); returns at once.
+  void wake() {
+    active_.store(true, std::memory_order_relaxed);
+    publish(0, nullptr, nullptr, false);
+  }
+  /// Ends the busy phase: the helper blocks after a short poll once its current job is done.
+  void idle() { active_.store(false, std::memory_order_relaxed); }
   /// All items through the caller and the helper; returns when all are done. The caller takes
   /// items from the front, the helper from the back: a stage then tends to stay on the same
   /// core from one forEach to the next (its data in that core's cache), and neither thread ever
@@ -109,6 +114,7 @@ class HelperThread {
   std::mutex m_;
   std::condition_variable cv_;
   std::atomic<bool> sleeping_{false};
+  std::atomic<bool> active_{false};  // between wake() and idle()
   std::atomic<bool> stop_{false};
   std::thread th_;
 };

@@ -13,9 +13,9 @@ using riccati::seconds;
 
 // Stage k's right-hand side for a chord step at the current iterate: J_f d = -F with J_f the
 // KKT matrix of the factorisation point (its Jacobians are in `evf`, its Hessian and Sigma in
-// wk) and F the KKT residuals here (the dual residual dwr from residuals(), the defects, the
+// wk) and F the KKT residuals here (the dual residual lagr_grad from residuals(), the defects, the
 // inequality values). In the recursion's new-multiplier form the condensed gradient is
-//   h = dwr + [0; lam_k] - BA_f' lam_{k+1} - C_f' mu + G_f' zc,  zc = z_new - z - sigma_f G_f dw
+//   h = grad L + [0; lam_k] - BA_f' lam_{k+1} - C_f' mu + G_f' zc,  zc = z_new - z - sigma_f G_f dw
 //     = (mu - s z)/s_f + sigma_f (g + s)
 // (bounds alike), from z_f ds + s_f dz = mu - s z and ds = -(g + s) - G_f dw. At the
 // factorisation point this is condenseStage()'s h.
@@ -71,7 +71,7 @@ void RiccatiIpmSolver::Impl::chordElimination(int k) {
 }
 
 // The backward recursion's affine parts for the current right-hand sides (condenseRhs):
-// hg, E's residual column, the affine rows of W', Hp1t, Z' and Hr, then k and p. The same
+// aug_grad, E's residual column, the affine rows of W', Hp1', Z' and Hr, then k and p. The same
 // formulas as backward() restricted to the last row / column of the augmented matrices.
 void RiccatiIpmSolver::Impl::chordBackward(const std::vector<StageEval>& evf) {
   {
@@ -105,7 +105,7 @@ void RiccatiIpmSolver::Impl::chordBackward(const std::vector<StageEval>& evf) {
         acc += w.z_t(a, t) * w.w_map_t(j, t) + w.w_map_t(a, t) * w.z_t(j, t);
       hr[j] = acc;
     }
-    // k = -Ruu^-1 r_u (Kt's affine row), p = q + K' r_u
+    // k = -Ruu^-1 r_u (K''s affine row), p = q + K' r_u
     double* v1 = rs.chord_v.data();
     for (int t = 0; t < nz; ++t) {
       double acc = hr[t];
@@ -131,11 +131,10 @@ void RiccatiIpmSolver::Impl::chordSystem(double mu_) {
   st.newton_time_s += seconds(t0, Clock::now());
 }
 
-// -------------------------------------------------------------------------------------
 SolverStatus RiccatiIpmSolver::Impl::prepare() {
   const auto t0 = Clock::now();
   chord_step = false;
-  if (helper) helper->wake();
+  const riccati::BusyPhase busy(helper.get());
   prepared = false;
   st = SolverStats{};
   curv_shifted = false;  // the real-time iteration evaluates its own curvature (if any)
@@ -189,6 +188,7 @@ bool RiccatiIpmSolver::Impl::prepareStage(int k) {
 
 SolverStatus RiccatiIpmSolver::Impl::feedback(const Eigen::Ref<const VectorXd>& x0) {
   const auto t0 = Clock::now();
+  const riccati::BusyPhase busy(helper.get());
   if (x0.size() != nx || !x0.allFinite()) return invalid();
   if (!prepared) {
     status = SolverStatus::NumericalFailure;

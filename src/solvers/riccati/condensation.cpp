@@ -11,7 +11,6 @@ namespace pedi::ocp {
 
 using riccati::seconds;
 
-// ---------------------------------------------------------------------------------------
 // Newton system: condensation of the inequalities into H, h.
 // Returns false when the model's constraint Hessian failed or is not finite.
 bool RiccatiIpmSolver::Impl::condense(double mu_, bool exact) {
@@ -85,9 +84,9 @@ bool RiccatiIpmSolver::Impl::condenseStage(int k, double mu_, bool exact, double
   // H += G' Sigma G (lower triangle; the recursion reads only that) over the non-zeros of
   // each row: constraint rows touch a few variables (friction faces ~12 of 42), so this is
   // ~10x fewer multiply-adds than the dense rank update.
-  // The rows' non-zeros are kept (growptr, gcol, gval) for the other products with G of this
+  // The rows' non-zeros are kept (g_rowptr, g_col, g_val) for the other products with G of this
   // factorisation (h here, the chord right-hand side; read from the rows of the column-major
-  // G, each costs a strided pass), and in column order (gcr, gcc, gcv) for the slack step.
+  // G, each costs a strided pass), and in column order (gc_row, gc_col, gc_val) for the slack step.
   int nnz = 0;
   for (int i = 0; i < w.ng; ++i) {
     w.g_rowptr[i] = nnz;

@@ -29,7 +29,6 @@ bool RiccatiIpmSolver::Impl::checkAndSetup() {
   return true;
 }
 
-// ---------------------------------------------------------------------------------------
 // Per-solve setup: active sizes, bound rows, cost Hessian. Returns false on a size problem.
 // with_cost = false: only the sizes and bound rows (what setInitialGuess() needs to place the
 // bound multipliers); solve() / prepare() run the whole setup anyway.

@@ -3,8 +3,10 @@
 // below is defined in the file named in its heading (src/solvers/riccati/); docs/ocp_solver.md
 // has the math. Internal to the library.
 #include <Eigen/Core>
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <utility>
@@ -41,6 +43,23 @@ struct KktResiduals {
   double complmu = 0.0;       // max |s z - mu|
   double sd = 1.0, sc = 1.0;  // Ipopt's scalings of dual and complementarity
   double viol = 0.0;          // max constraint violation
+};
+
+/// The helper polls between the jobs of one call (solve(), prepare(), feedback()) and blocks
+/// soon after it (HelperThread::wake() / idle()).
+class BusyPhase {
+ public:
+  explicit BusyPhase(HelperThread* h) : h_(h) {
+    if (h_) h_->wake();
+  }
+  ~BusyPhase() {
+    if (h_) h_->idle();
+  }
+  BusyPhase(const BusyPhase&) = delete;
+  BusyPhase& operator=(const BusyPhase&) = delete;
+
+ private:
+  HelperThread* h_;
 };
 
 /// The outcome of the filter line search.

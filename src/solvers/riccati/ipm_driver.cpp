@@ -125,10 +125,9 @@ SolverStatus RiccatiIpmSolver::Impl::finish(SolverStatus s, Clock::time_point t0
   return s;
 }
 
-// -------------------------------------------------------------------------------------
 SolverStatus RiccatiIpmSolver::Impl::solve() {
   const auto t0 = Clock::now();
-  if (helper) helper->wake();  // waking takes tens of microseconds: start it now
+  const riccati::BusyPhase busy(helper.get());  // waking takes tens of microseconds: now
   st = SolverStats{};
   nreg = 0;
   curvature_evaluations.store(0, std::memory_order_relaxed);

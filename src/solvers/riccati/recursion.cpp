@@ -246,7 +246,7 @@ bool RiccatiIpmSolver::Impl::backward(double delta, LookAheadTimes& times) {
       }
     }
     if (rho > 0) {
-      // Hp1t = (rows [0, rho) of Hp)'
+      // Hp1' = (rows [0, rho) of Hp)'
       for (int t = 0; t < rho; ++t) {
         for (int i = 0; i < nu; ++i) w.hp1_t(i, t) = ha(pidx[i], pidx[t]);
         w.hp1_t.col(t).tail(na - nu) = rs.aug_hess.col(pidx[t]).tail(na - nu);
@@ -295,7 +295,7 @@ bool RiccatiIpmSolver::Impl::backward(double delta, LookAheadTimes& times) {
       for (int i = 0; i < nx; ++i) w.ctg_grad[i] = rs.red_hess(nz + nx, nz + i);
       for (int t = 0; t < nz; ++t) ca[t] = -Vt(nx, t);
       multiAxpy(nx, nz, ca, pa, w.ctg_grad.data());
-      // Kt ((nx+1) x nz): u2 = Kt' [x; 1]
+      // K' ((nx+1) x nz): u2 = K [x; 1]
       for (int t = nz - 1; t >= 0; --t) {
         double* kt = &w.gain_t(0, t);
         for (int i = 0; i <= nx; ++i) kt[i] = -Vt(i, t);
