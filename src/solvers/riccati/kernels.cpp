@@ -40,16 +40,9 @@ __attribute__((always_inline)) inline void multiAxpyPass(int n, const double* a,
 }
 }  // namespace
 
-// y[0, n) = y0[0, n) + sum_{t < m} a[t] x[t][off, off + n). Raw loops on purpose: at the lengths
-// in this recursion (5-45) the per-expression overhead of an Eigen block operation costs more
-// than the arithmetic (and a packed GEMM with an inner dimension of 6-14 is worse still); the
-// compiler vectorises these. Up to eight terms per pass over y and the last 1-7 in one more:
-// y is loaded and stored once per pass, which is what makes these short column updates
-// arithmetic-bound. y0 may be y itself (an update in place, multiAxpy() below) or nullptr (y =
-// the sum): the first pass reads y0 instead of y, which saves a separate copy or fill of y.
-// (`off` lets a caller walk down the columns x[t] without rebuilding the pointer list.) With
-// its x86-64-v3 clone (common/target_clones.hpp): -15 % backward-recursion cycles on the
-// AVX-512 Xeon in a default build.
+// The first pass reads y0 instead of y, which saves a separate copy or fill of y (nullptr: a
+// block of zeros). The x86-64-v3 clone gave -15 % backward-recursion cycles on an AVX-512 Xeon
+// in a default build.
 constexpr int kZerosLength = 128;
 alignas(64) constexpr double kZeros[kZerosLength] = {};
 PEDI_HOT_CLONES void multiAxpyFrom(int n, int m, const double* a, const double* const* x,
@@ -138,6 +131,7 @@ PEDI_HOT_CLONES void transposeInto(int rows, int cols, const double* src, int ld
     for (int i = 0; i < rows; ++i)
       dst[static_cast<std::ptrdiff_t>(i) * ldd + j] = src[static_cast<std::ptrdiff_t>(j) * lds + i];
 }
+#undef PEDI_SHUFFLE4
 
 // The strictly upper triangle of the n x n column-major a from its lower triangle.
 void copyLowerToUpper(int n, double* a, int lda) {
