@@ -8,13 +8,14 @@ namespace pedi::ocp {
 
 namespace {
 thread_local int tls_stage_worker = 0;
-// How long the helper polls for the next job before it blocks (futex, through the condition
-// variable): inside a solve (between wake() and idle()) up to kBusySpin, as the caller's serial
-// work between two jobs takes up to a few hundred microseconds (and a job that finds the helper
-// asleep runs on the caller alone); after it, kIdleSpin. Waking a blocked helper costs the
-// caller ~4 us and the helper tens of microseconds (benchmarks/ocp/bench_helper_thread.cpp).
-constexpr auto kBusySpin = std::chrono::milliseconds(1);
-constexpr auto kIdleSpin = std::chrono::microseconds(50);
+// The helper polls for kSpinTime after a job. Then, inside a call (between wake() and idle()),
+// it keeps polling but yields the core at each poll: the caller's serial work between two jobs
+// takes up to a few hundred microseconds, and blocking there (after 1 ms) made two-thread warm
+// solves 2-3x slower on a loaded two-core machine (a woken helper competes for the caller's
+// core). After the call it blocks (futex, through the condition variable), so an
+// idle controller costs no CPU; waking it costs the caller ~4 us and the helper tens of
+// microseconds (benchmarks/ocp/bench_helper_thread.cpp).
+constexpr auto kSpinTime = std::chrono::microseconds(50);
 constexpr int kPollsPerClockRead = 16;  // a pause is ~10-50 ns, a clock read ~20 ns
 }  // namespace
 
@@ -88,10 +89,12 @@ void HelperThread::loop(int worker_index) {
       if (gen != seen || stop_.load(std::memory_order_relaxed)) break;
       cpuRelax();
       if (polls % kPollsPerClockRead != kPollsPerClockRead - 1) continue;
-      const auto spin = active_.load(std::memory_order_relaxed)
-                            ? std::chrono::steady_clock::duration(kBusySpin)
-                            : std::chrono::steady_clock::duration(kIdleSpin);
-      if (std::chrono::steady_clock::now() - last_job > spin) {
+      if (std::chrono::steady_clock::now() - last_job < kSpinTime) continue;
+      if (active_.load(std::memory_order_relaxed)) {
+        std::this_thread::yield();
+        continue;
+      }
+      {
         std::unique_lock<std::mutex> lk(m_);
         sleeping_.store(true);
         cv_.wait(lk, [&] { return stop_.load() || (state_.load() >> (2 * kBits)) != seen; });
