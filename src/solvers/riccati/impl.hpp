@@ -17,6 +17,9 @@
 #include "solvers/riccati/kernels.hpp"
 #include "solvers/riccati/workspace.hpp"
 
+// internal to the library: no exported symbols, direct calls between its files
+#pragma GCC visibility push(hidden)
+
 namespace pedi::ocp {
 
 namespace riccati {
@@ -71,7 +74,7 @@ struct LineSearchResult {
 };
 }  // namespace riccati
 
-struct RiccatiIpmSolver::Impl {
+struct __attribute__((visibility("hidden"))) RiccatiIpmSolver::Impl {
   using StageVars = riccati::StageVars;
   using StageEval = riccati::StageEval;
   using StageWork = riccati::StageWork;
@@ -243,3 +246,5 @@ struct RiccatiIpmSolver::Impl {
 };
 
 }  // namespace pedi::ocp
+
+#pragma GCC visibility pop

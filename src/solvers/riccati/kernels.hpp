@@ -7,6 +7,9 @@
 
 #include "solvers/riccati/workspace.hpp"
 
+// internal to the library: no exported symbols, direct calls between its files
+#pragma GCC visibility push(hidden)
+
 namespace pedi::ocp::riccati {
 
 /// y[0, n) = y0[0, n) + sum_{t < m} a[t] x[t][off, off + n). Raw loops on purpose: at these
@@ -105,3 +108,5 @@ inline void addBATimes(const StageWork& w, const StageEval& e, const VectorXd& d
 }
 
 }  // namespace pedi::ocp::riccati
+
+#pragma GCC visibility pop

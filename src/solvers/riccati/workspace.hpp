@@ -5,6 +5,9 @@
 #include <Eigen/Core>
 #include <vector>
 
+// internal to the library: no exported symbols, direct calls between its files
+#pragma GCC visibility push(hidden)
+
 namespace pedi::ocp::riccati {
 
 using Eigen::MatrixXd;
@@ -145,3 +148,5 @@ struct RecursionScratch {
 };
 
 }  // namespace pedi::ocp::riccati
+
+#pragma GCC visibility pop
