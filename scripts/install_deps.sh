@@ -2,7 +2,7 @@
 # Installs the Debian 12 packages pedipulation builds against, when they are missing.
 # Runs as root (or via sudo when available); does nothing when everything is present.
 set -euo pipefail
-PKGS=(build-essential cmake pkg-config ccache git
+PKGS=(build-essential clang cmake pkg-config ccache git
       libeigen3-dev coinor-libipopt-dev libnlopt-cxx-dev liburdfdom-dev libsuitesparse-dev
       libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev libmujoco-dev
       libegl-dev libegl-mesa0 libgl1-mesa-dri

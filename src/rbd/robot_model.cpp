@@ -138,7 +138,9 @@ class UrdfBuilder {
     visit(model, *root, 0, Placement{}, /*moving=*/true, "");
     if (model.links_.size() != urdf->links_.size()) {
       std::string missing;
-      for (const auto& [lname, l] : urdf->links_) {
+      for (const auto& entry : urdf->links_) {
+        // C++17 lambdas cannot capture structured bindings (clang rejects it): name the key.
+        const std::string& lname = entry.first;
         const bool seen = std::any_of(model.links_.begin(), model.links_.end(),
                                       [&](const LinkInfo& li) { return li.name == lname; });
         if (!seen) missing += (missing.empty() ? "'" : ", '") + lname + "'";
