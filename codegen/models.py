@@ -1,6 +1,6 @@
 """Model definitions: TRB 3D, TRBO-1D, and the planar sagittal / frontal TRBO models.
 
-Conventions are DESIGN.md's (see docs/model.md): world z up, gravity -g e_z; Theta = [roll,
+Conventions (docs/model.md): world z up, gravity -g e_z; Theta = [roll,
 pitch, yaw] ZYX (R = Rz(yaw) Ry(pitch) Rx(roll)); the state stores Theta_dot; f_i is the leg force
 ON THE TORSO, tau_i the motor torque ON THE WHEEL about +a_i; the wheel receives -f_i, the torso
 -tau_i a_i and the moment r_i x f_i; lambda_i is the contact force on wheel i.
@@ -32,7 +32,7 @@ def rotation(t, roll, pitch, yaw):
 
 
 def wheel_axis(t, R, p_t, p_w, abad, delta):
-    """Wheel axis a = R (0, leg axis) from the leg geometry (DESIGN.md closed form of eq. 3)."""
+    """Wheel axis a = R (0, leg axis) from the leg geometry (docs/model.md: eq. 3 for an offset leg plane)."""
     r = t.vec([p_w[k] - p_t[k] for k in range(3)])
     rB = matTvec(t, R, r)
     dy = t.let(rB[1] - abad[1])
@@ -57,7 +57,7 @@ def contact_frame(t, a, n):
 
 
 def build_trb(t, q, v, u, P):
-    """TRB equations of motion qdd = f(x, u, p) (paper eqs. 6-8, DESIGN.md signs).
+    """TRB equations of motion qdd = f(x, u, p) (paper eqs. 6-8 with the signs of docs/model.md).
 
     Returns a dict with the accelerations and the intermediate kinematic quantities.
     """

@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
-"""Writes tron1.urdf and tron1.xml (robot only) from the tables of shared/tron1/FACTS.md.
+"""Writes tron1.urdf and tron1.xml (robot only) from the tables of docs/tron1.md.
 
-Every number below is restated from FACTS.md; the section is named next to it. No upstream file
+Every number below is restated from docs/tron1.md (which names the public upstream file of each
+fact); the section is named next to it. No upstream file
 was read or copied. Pure Python (no numpy), run from anywhere:
 
     python3 models/tron1/generate_models.py
@@ -14,7 +15,7 @@ import os
 HERE = os.path.dirname(os.path.abspath(__file__))
 HALF_PI = math.pi / 2
 
-# ---- FACTS sec. 2: inertial parameters of the left side (R = mirror) ------------------------
+# ---- docs/tron1.md sec. 2: inertial parameters of the left side (R = mirror) ------------------------
 # name: (mass, com, (ixx, ixy, ixz, iyy, iyz, izz)), COM and inertia in the link frame.
 BASE = (9.585, (0.04576, 0.00014, -0.16398),
         (0.140110479, 0.000534939, 0.028184116, 0.110641449, -0.000027278, 0.098944542))
@@ -30,18 +31,18 @@ LEG = {
               (0.00515512, 0.00000001, -0.00000097, 0.00974272, -0.00000001, 0.00515400)),
 }
 
-# ---- FACTS sec. 1.1 (joints, left side) and sec. 4 (effort / velocity limits) -----------------
+# ---- docs/tron1.md sec. 1.1 (joints, left side) and sec. 4 (effort / velocity limits) -----------------
 # name: (parent, origin, axis, (lower, upper) or None for continuous, effort, velocity)
 JOINTS = [
     ("abad", "base", (0.05556, 0.105, -0.2602), (1, 0, 0), (-0.38397, 1.39626), 80, 15),
     ("hip", "abad", (-0.077, 0.0205, 0.0), (0, 1, 0), (-1.012291, 1.396263), 80, 15),
     ("knee", "hip", (-0.150, -0.0205, -0.25981), (0, -1, 0), (-0.872665, 1.361357), 80, 15),
-    # FACTS: "revolute (effectively continuous)", limits +-1e6; written as continuous here.
+    # Upstream: revolute with limits +-1e6 (continuous in effect); written as continuous here.
     ("wheel", "knee", (0.150, 0.0435, -0.25981), (0, 1, 0), None, 40, 40),
 ]
-WHEEL_RADIUS = 0.127  # FACTS sec. 3
+WHEEL_RADIUS = 0.127  # docs/tron1.md sec. 3
 
-# ---- FACTS sec. 3 (URDF column): collision primitives, left side -----------------------------
+# ---- docs/tron1.md sec. 3 (URDF column): collision primitives, left side -----------------------------
 # (kind, size, xyz, rpy); box size = full extents, cylinder size = (radius, length)
 COLL = {
     "base": [("box", (0.27, 0.26, 0.19), (0.03, 0.0, -0.072), (0, 0, 0))],
@@ -72,7 +73,7 @@ def mirror_inertia(I, m):  # y -> -y flips Ixy and Iyz
 
 
 def mirror_axis(axis, m, name):
-    # XACRO mirror rule (FACTS sec. 1.1): hip axis (0, m, 0), knee (0, -m, 0); abad and wheel
+    # XACRO mirror rule (docs/tron1.md sec. 1.1): hip axis (0, m, 0), knee (0, -m, 0); abad and wheel
     # axes are the same on both sides.
     if name in ("hip", "knee"):
         return (axis[0], m * axis[1], axis[2])
@@ -154,7 +155,7 @@ def sides():
 def urdf():
     out = ['<?xml version="1.0"?>\n',
            "<!-- pedipulation's own Tron1 wheel-foot (WF_TRON1A) model, written by\n"
-           "     models/tron1/generate_models.py from shared/tron1/FACTS.md:\n"
+           "     models/tron1/generate_models.py from the facts of docs/tron1.md:\n"
            "     joints sec. 1.1, inertials sec. 2, collision primitives sec. 3 (URDF column),\n"
            "     limits sec. 4. No meshes, no visuals. Provenance: models/tron1/README.md. -->\n",
            '<robot name="wheel_biped">\n']
@@ -179,7 +180,7 @@ def urdf():
                '    <parent link="base_Link"/>\n    <child link="limx_imu"/>\n  </joint>\n')
     for s, m in sides():
         out.append(f"  <!-- leg {s}: y offsets, Ixy, Iyz mirrored; hip/knee axes and limits "
-                   "mirrored (FACTS sec. 1.1 mirror rule) -->\n")
+                   "mirrored (docs/tron1.md sec. 1.1 mirror rule) -->\n")
         for name, parent, origin, axis, lim, effort, vel in JOINTS:
             mass, com, I = LEG[name]
             colls = [(k, sz, mirror_vec(xyz, m), rpy) for k, sz, xyz, rpy in COLL[name]]
@@ -194,7 +195,7 @@ def urdf():
             ml = mirror_limits(lim, m)
             if ml is None:
                 j += f'    <limit effort="{effort}" velocity="{vel}"/>\n'
-                j += '    <dynamics damping="0" friction="0.01"/>\n'  # FACTS sec. 1.1 note
+                j += '    <dynamics damping="0" friction="0.01"/>\n'  # docs/tron1.md sec. 1.1 note
             else:
                 j += (f'    <limit lower="{num(ml[0])}" upper="{num(ml[1])}" effort="{effort}" '
                       f'velocity="{vel}"/>\n')
@@ -218,8 +219,8 @@ def mjcf():
     o = []
     w = o.append
     w("<!-- pedipulation's own Tron1 wheel-foot (WF_TRON1A) MuJoCo model, written by\n"
-      "     models/tron1/generate_models.py from shared/tron1/FACTS.md (same numbers as tron1.urdf;\n"
-      "     joint defaults and sensors from FACTS sec. 5 and 8). Robot only: include it from a\n"
+      "     models/tron1/generate_models.py from docs/tron1.md (same numbers as tron1.urdf;\n"
+      "     joint defaults and sensors from its sec. 5 and 8). Robot only: include it from a\n"
       "     scene_*.xml, which adds the ground, objects and the per-pair friction. MuJoCo 2.2.2.\n"
       "     Collision classes (contype/conaffinity): robot 1/0 (no self-collision), wheels 0/0\n"
       "     (they touch only through explicit <contact><pair>), environment 2/1. -->\n")
@@ -227,9 +228,9 @@ def mjcf():
     w('  <compiler angle="radian" inertiafromgeom="false" balanceinertia="false"/>\n')
     w('  <option timestep="0.001" gravity="0 0 -9.81" integrator="Euler"/>\n')
     w("  <default>\n")
-    w('    <joint armature="0.01" damping="0.01"/>\n')  # FACTS sec. 8
+    w('    <joint armature="0.01" damping="0.01"/>\n')  # docs/tron1.md sec. 8
     w('    <geom condim="3" friction="0.6 0.005 0.0001" margin="0.001" contype="1" '
-      'conaffinity="0" rgba="0.7 0.7 0.75 1"/>\n')  # FACTS sec. 3 (MJCF default friction)
+      'conaffinity="0" rgba="0.7 0.7 0.75 1"/>\n')  # docs/tron1.md sec. 3 (MJCF default friction)
     w('    <default class="wheel">\n      <joint frictionloss="0.01"/>\n'
       '      <geom contype="0" conaffinity="0" rgba="0.15 0.15 0.15 1"/>\n    </default>\n')
     w('    <default class="env">\n      <geom contype="2" conaffinity="1" rgba="0.8 0.8 0.8 1"/>\n'
@@ -251,7 +252,7 @@ def mjcf():
                 f'quat="{vec(q)}"/>\n')
 
     w("  <worldbody>\n")
-    # FACTS sec. 1.2: base origin 0.9068 m above flat ground at q = 0; spawn slightly higher.
+    # docs/tron1.md sec. 1.2: base origin 0.9068 m above flat ground at q = 0; spawn slightly higher.
     w('    <body name="base_Link" pos="0 0 0.92">\n')
     w('      <freejoint name="root"/>\n')
     w(inertial("      ", *BASE))
@@ -259,7 +260,7 @@ def mjcf():
         w(geom("      ", "base_collision", kind, size, xyz, rpy))
     w('      <body name="limx_imu" pos="0 0 0">\n')
     w(inertial("        ", *IMU))
-    w('        <site name="imu" pos="0 0 0" size="0.01"/>\n')  # FACTS sec. 5
+    w('        <site name="imu" pos="0 0 0" size="0.01"/>\n')  # docs/tron1.md sec. 5
     w("      </body>\n")
     for s, m in sides():
         ind = "      "
@@ -282,14 +283,14 @@ def mjcf():
             ind = ind[:-2]
             w(f"{ind}</body>\n")
     w("    </body>\n  </worldbody>\n")
-    # FACTS sec. 4: torque-limited motors, gear 1, ctrlrange +-80 (legs) / +-40 (wheels).
+    # docs/tron1.md sec. 4: torque-limited motors, gear 1, ctrlrange +-80 (legs) / +-40 (wheels).
     w("  <actuator>\n")
     for s, _ in sides():
         for name, parent, origin, axis, lim, effort, vel in JOINTS:
             w(f'    <motor name="{name}_{s}_Motor" joint="{name}_{s}_Joint" gear="1" '
               f'ctrllimited="true" ctrlrange="{-effort} {effort}"/>\n')
     w("  </actuator>\n")
-    # FACTS sec. 5: framequat (w, x, y, z), gyro, accelerometer at site imu.
+    # docs/tron1.md sec. 5: framequat (w, x, y, z), gyro, accelerometer at site imu.
     w("  <sensor>\n")
     w('    <framequat name="quat" objtype="site" objname="imu"/>\n')
     w('    <gyro name="gyro" site="imu"/>\n')

@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- pedipulation's own Tron1 wheel-foot (WF_TRON1A) model, written by
-     models/tron1/generate_models.py from shared/tron1/FACTS.md:
+     models/tron1/generate_models.py from the facts of docs/tron1.md:
      joints sec. 1.1, inertials sec. 2, collision primitives sec. 3 (URDF column),
      limits sec. 4. No meshes, no visuals. Provenance: models/tron1/README.md. -->
 <robot name="wheel_biped">
@@ -27,7 +27,7 @@
     <parent link="base_Link"/>
     <child link="limx_imu"/>
   </joint>
-  <!-- leg L: y offsets, Ixy, Iyz mirrored; hip/knee axes and limits mirrored (FACTS sec. 1.1 mirror rule) -->
+  <!-- leg L: y offsets, Ixy, Iyz mirrored; hip/knee axes and limits mirrored (docs/tron1.md sec. 1.1 mirror rule) -->
   <link name="abad_L_Link">
     <inertial>
       <origin xyz="-0.06977 0.04479 0.00057" rpy="0 0 0"/>
@@ -101,7 +101,7 @@
     <limit effort="40" velocity="40"/>
     <dynamics damping="0" friction="0.01"/>
   </joint>
-  <!-- leg R: y offsets, Ixy, Iyz mirrored; hip/knee axes and limits mirrored (FACTS sec. 1.1 mirror rule) -->
+  <!-- leg R: y offsets, Ixy, Iyz mirrored; hip/knee axes and limits mirrored (docs/tron1.md sec. 1.1 mirror rule) -->
   <link name="abad_R_Link">
     <inertial>
       <origin xyz="-0.06977 -0.04479 0.00057" rpy="0 0 0"/>

@@ -1,6 +1,6 @@
 <!-- pedipulation's own Tron1 wheel-foot (WF_TRON1A) MuJoCo model, written by
-     models/tron1/generate_models.py from shared/tron1/FACTS.md (same numbers as tron1.urdf;
-     joint defaults and sensors from FACTS sec. 5 and 8). Robot only: include it from a
+     models/tron1/generate_models.py from docs/tron1.md (same numbers as tron1.urdf;
+     joint defaults and sensors from its sec. 5 and 8). Robot only: include it from a
      scene_*.xml, which adds the ground, objects and the per-pair friction. MuJoCo 2.2.2.
      Collision classes (contype/conaffinity): robot 1/0 (no self-collision), wheels 0/0
      (they touch only through explicit <contact><pair>), environment 2/1. -->

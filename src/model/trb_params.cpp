@@ -44,7 +44,7 @@ void requirePhysicalInertia(const Eigen::Matrix3d& I, const std::string& what) {
 }  // namespace
 
 TrbLumpingInput TrbParams::tron1LumpingInput() {
-  // Link table of WF_TRON1A (shared/tron1/FACTS.md sec. 1.1 and 2). All joint origins have
+  // Link table of WF_TRON1A (docs/tron1.md sec. 1.1 and 2). All joint origins have
   // rpy = 0, so at q = 0 every link frame is parallel to base_Link and a link's origin is the
   // sum of the joint offsets along its chain.
   TrbLumpingInput in;

@@ -51,7 +51,7 @@ TEST(ModelWrappers, NonFiniteInputsNameTheEntry) {
 
 TEST(TrbParamsTest, Tron1LumpingPreservesMassAndIsConsistent) {
   const TrbParams p = TrbParams::tron1();
-  EXPECT_NEAR(p.totalMass(), 22.273, 1e-9);  // FACTS.md total
+  EXPECT_NEAR(p.totalMass(), 22.273, 1e-9);  // docs/tron1.md sec. 2 total
   EXPECT_NEAR(p.torso_mass_kg, 9.585 + 0.010 + 2 * (1.469 + 2.300), 1e-12);
   EXPECT_NEAR(p.wheel_mass_kg, 1.490 + 1.080, 1e-12);
   EXPECT_NEAR(p.wheel_radius_m, 0.127, 0.0);
@@ -61,8 +61,8 @@ TEST(TrbParamsTest, Tron1LumpingPreservesMassAndIsConsistent) {
   for (int i = 0; i < 2; ++i)
     EXPECT_NEAR(p.wheel_centre_stance_B[i].y() - p.abad_point_B[i].y(), p.wheel_lateral_offset_m[i],
                 1e-12);
-  // Whole-robot COM at q = 0 is (-0.0016, 0.0001, -0.339) in base (FACTS 1.2); the lumped
-  // model moves the knee mass down onto the wheel centre, so its COM sits lower.
+  // Whole-robot COM at q = 0 is (-0.0016, 0.0001, -0.339) in base (docs/tron1.md sec. 1.2); the
+  // lumped model moves the knee mass down onto the wheel centre, so its COM sits lower.
   const Eigen::Vector3d com_lumped =
       (p.torso_mass_kg * p.torso_com_in_base +
        p.wheel_mass_kg *

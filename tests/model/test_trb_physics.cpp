@@ -14,7 +14,7 @@ using test::TrbReference;
 
 // With lambda = 0 the linear momentum changes by gravity only, and the angular momentum about
 // the world origin (torso I w, bodies p x m v, wheel spin I_w phi_dot a) by gravity's moment
-// plus sum_i I_w phi_dot_i a_dot_i (the gyroscopic term the TRB model neglects; DESIGN.md).
+// plus sum_i I_w phi_dot_i a_dot_i (the gyroscopic term the TRB model neglects; docs/model.md).
 TEST(TrbPhysics, MomentumBalanceWithZeroGroundForces) {
   const TrbParams p = TrbParams::tron1();
   TrbModel model(p);

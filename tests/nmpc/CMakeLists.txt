@@ -1,5 +1,5 @@
-# NMPC tests (issue 4, items 2 and 5): same optimum as Ipopt, constraints and physics on the
-# issue's instances, DARE terminal weight, statuses/fallbacks, warm start, RTI, no allocation.
+# NMPC tests: same optimum as Ipopt, constraints and physics on the four reference instances
+# (nmpc_instances.hpp), DARE terminal weight, statuses/fallbacks, warm start, RTI, no allocation.
 pedi_add_gtest(test_nmpc_vs_ipopt SOURCES test_nmpc_vs_ipopt.cpp)
 pedi_add_gtest(test_nmpc_robustness SOURCES test_nmpc_robustness.cpp LIBS pedi_test_alloc)
 pedi_add_gtest(test_nmpc_hessian SOURCES test_nmpc_hessian.cpp)

@@ -1,5 +1,5 @@
 #pragma once
-// The NMPC instances of issue 4 (used by tests/nmpc and benchmarks/nmpc):
+// The four reference NMPC instances (used by tests/nmpc and benchmarks/nmpc; docs/nmpc.md):
 //   stance_forward  TRB, standing still, 0.5 m/s forward reference, both wheels on the ground
 //   spin            TRB, spin in place at 2 rad/s
 //   lateral_step    TRB, the left wheel swings for 10 stages and lands 8 cm further left
@@ -16,7 +16,7 @@
 namespace pedi::nmpc_test {
 
 enum class Instance { StanceForward, Spin, LateralStep, TrboPush };
-/// The issue's four instances, in the order the tests and the benchmark report them.
+/// The four instances, in the order the tests and the benchmark report them.
 inline constexpr Instance kAllInstances[] = {Instance::StanceForward, Instance::Spin,
                                              Instance::LateralStep, Instance::TrboPush};
 inline const char* name(Instance i) {

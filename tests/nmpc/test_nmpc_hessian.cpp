@@ -1,8 +1,9 @@
 // The NMPC stage model's Jacobians against central differences of its values, and its exact
 // constraint curvature (StageModel::constraintHessian) against a
 // central finite difference of the Lagrangian gradient assembled from its own Jacobians, on
-// every row kind the instances produce (rolling, swing, touchdown, clearance, friction
-// faces, TRBO stick/slip), and its declared sparsity pattern covers every non-zero.
+// every row kind the reference instances (nmpc_instances.hpp) produce (rolling, swing, touchdown,
+// clearance, friction faces, TRBO stick/slip), and its declared sparsity pattern covers every
+// non-zero.
 #include <gtest/gtest.h>
 
 #include <cstdio>

@@ -1,6 +1,7 @@
-// The NMPC on the instances: the Riccati IPM and Ipopt reach the same optimum, every
-// constraint holds, and the solutions obey the contact physics (checked from the raw states and
-// inputs, not through the stage model), incl. the TRBO Coulomb law at every stage.
+// The NMPC on the reference instances (nmpc_instances.hpp): the Riccati IPM and Ipopt reach the
+// same optimum, every constraint holds, and the solutions obey the contact physics (checked from
+// the raw states and inputs, not through the stage model), incl. the TRBO Coulomb law at every
+// stage.
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>

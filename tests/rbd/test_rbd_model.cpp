@@ -59,7 +59,7 @@ TEST(RbdModel, Tron1StructureAndLimits) {
   EXPECT_DOUBLE_EQ(lo(4), -1.39626);          // abad_R mirrored
   EXPECT_DOUBLE_EQ(up(5), 1.012291);          // hip_R mirrored
   EXPECT_DOUBLE_EQ(lo(6), -1.361357);         // knee_R mirrored
-  EXPECT_NEAR(m.totalMass(), 22.273, 1e-12);  // FACTS sec. 2 total
+  EXPECT_NEAR(m.totalMass(), 22.273, 1e-12);  // docs/tron1.md sec. 2 total
   // The IMU keeps its own frame on the base body.
   const Frame& imu = m.frames()[m.frameId("limx_imu")];
   EXPECT_EQ(imu.body, 0);
@@ -71,7 +71,7 @@ TEST(RbdModel, Tron1ZeroPoseGeometryMatchesFacts) {
   const RobotModel& m = tron1();
   RobotData d(m);
   forwardKinematics(m, d, m.neutralConfiguration(), Eigen::VectorXd::Zero(m.nv()));
-  // FACTS sec. 1.2 derived geometry.
+  // docs/tron1.md sec. 1.2 derived geometry.
   for (int s = 0; s < 2; ++s) {
     const double y = s == 0 ? 1.0 : -1.0;
     const char* w = s == 0 ? "wheel_L_Link" : "wheel_R_Link";
@@ -90,7 +90,7 @@ TEST(RbdModel, Tron1ZeroPoseGeometryMatchesFacts) {
             .norm(),
         1e-12);
   }
-  // Whole-robot COM at q = 0 (FACTS: (-0.0016, 0.0001, -0.339)).
+  // Whole-robot COM at q = 0 (docs/tron1.md sec. 1.2: (-0.0016, 0.0001, -0.339)).
   Eigen::Vector3d c = Eigen::Vector3d::Zero();
   for (int b = 0; b < m.numBodies(); ++b) c += d.inertia_O[b].h;
   c /= m.totalMass();
@@ -288,7 +288,7 @@ TEST(RbdModel, RollingWithoutSlipHasZeroContactVelocity) {
   Eigen::VectorXd v = Eigen::VectorXd::Zero(m.nv());
   const double vx = 0.7;
   v(0) = vx;
-  v(6 + 3) = vx / 0.127;  // wheel_L, axis +y: +spin = forward rolling (FACTS sec. 1.2)
+  v(6 + 3) = vx / 0.127;  // wheel_L, axis +y: +spin = forward rolling (docs/tron1.md sec. 1.2)
   v(6 + 7) = vx / 0.127;
   forwardKinematics(m, d, q, v);
   for (const char* w : {"wheel_L_Link", "wheel_R_Link"}) {

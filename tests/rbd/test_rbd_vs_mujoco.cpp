@@ -404,7 +404,7 @@ TEST(RbdVsMujoco, FlatSceneStandsOnWheels) {
     d->qpos[4] = d->qpos[5] = d->qpos[6] = 0.0;
     for (int k : {0, 1, 3, 4, 5}) d->qvel[k] = 0.0;
   }
-  // Base height settles at wheel radius + leg height (FACTS sec. 1.2: 0.9068 m) up to
+  // Base height settles at wheel radius + leg height (docs/tron1.md sec. 1.2: 0.9068 m) up to
   // penetration and joint sag.
   EXPECT_NEAR(d->qpos[2], 0.9068, 0.02);
   double fz = 0.0;
@@ -419,7 +419,7 @@ TEST(RbdVsMujoco, FlatSceneStandsOnWheels) {
   EXPECT_NEAR(fz, mass * 9.81, 0.05 * mass * 9.81);
   EXPECT_GE(d->ncon, 2);
   // IMU at rest: the accelerometer reads the specific force +g along +z of the upright base
-  // (FACTS sec. 5), the framequat is the base orientation (w, x, y, z).
+  // (docs/tron1.md sec. 5), the framequat is the base orientation (w, x, y, z).
   mj_forward(m.get(), d.get());
   const int acc = mj_name2id(m.get(), mjOBJ_SENSOR, "acc");
   const int quat = mj_name2id(m.get(), mjOBJ_SENSOR, "quat");
@@ -460,7 +460,7 @@ TEST(RbdVsMujoco, DeskTopBlocksTheTorso) {
     }
     return false;
   };
-  d->qpos[2] = 0.9068;  // wheels on the floor at q = 0 (FACTS sec. 1.2)
+  d->qpos[2] = 0.9068;  // wheels on the floor at q = 0 (docs/tron1.md sec. 1.2)
   d->qpos[0] = 1.1;     // under the desk top (desk at x = 1.1)
   mj_forward(m.get(), d.get());
   EXPECT_TRUE(touches(base_geom, top)) << "the standing torso fits under the desk";

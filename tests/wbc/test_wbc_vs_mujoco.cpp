@@ -139,7 +139,7 @@ StandingRun runStanding(bool use_wbc, int steps) {
   WbcState s;
   s.q = model.neutralConfiguration();
   s.v = Eigen::VectorXd::Zero(model.nv());
-  s.q[2] = 0.77982 + cfg.wheel_radius_m;  // wheels on the ground at q = 0 (FACTS sec. 1.2)
+  s.q[2] = 0.77982 + cfg.wheel_radius_m;  // wheels on the ground at q = 0 (docs/tron1.md sec. 1.2)
   for (int i = 0; i < 7; ++i) d->qpos[i] = s.q[i];
   mj_forward(m.get(), d.get());
   std::mt19937 rng(1);

@@ -1,6 +1,6 @@
 #pragma once
-// Named offsets into the TRB state x = [q; qdot] (28) and input u (14), DESIGN.md conventions.
-// Wheel index i: 0 = left leg (paper's 1), 1 = right leg (paper's 2).
+// Named offsets into the TRB state x = [q; qdot] (28) and input u (14); conventions in
+// docs/model.md. Wheel index i: 0 = left leg (paper's 1), 1 = right leg (paper's 2).
 
 namespace pedi::trb {
 

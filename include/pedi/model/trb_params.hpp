@@ -21,7 +21,8 @@ struct BodyInertial {
   Eigen::Matrix3d inertia_com_base = Eigen::Matrix3d::Zero();  ///< about COM, base axes [kg m^2]
 };
 
-/// What the lumping rule needs from a full-order robot (filled from FACTS tables or from a URDF).
+/// What the lumping rule needs from a full-order robot (filled from the docs/tron1.md tables or
+/// from a URDF).
 struct TrbLumpingInput {
   std::vector<BodyInertial> torso_bodies;  ///< merged rigidly into the TRB torso
   std::array<std::vector<BodyInertial>, 2>

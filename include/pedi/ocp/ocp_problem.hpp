@@ -12,7 +12,7 @@
 // with quadratic (least-squares) stage costs, dx = x - x_ref_k, du = u - u_ref_k,
 //   l_k = 1/2 dx' Q_k dx + 1/2 du' R_k du + dx' M_k du + q_k' x + r_k' u,
 //   l_N = 1/2 dx' Q_N dx + q_N' x            (Q_N is the terminal weight S).
-// Note the 1/2: ||x - x_des||^2_Q in the notation is 1/2 (x-x_des)'Q(x-x_des) here.
+// Note the 1/2: the paper's ||x - x_des||^2_Q is 1/2 (x-x_des)'Q(x-x_des) here.
 //
 // All sizes are fixed at construction. The per-solve data (references, weights, bounds, x0)
 // are plain public members that the caller edits in place between solves (same sizes).

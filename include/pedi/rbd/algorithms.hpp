@@ -45,7 +45,7 @@ void pointJacobian(const RobotModel& model, const RobotData& data, int body,
 Eigen::Vector3d pointClassicalAcceleration(const RobotModel& model, const RobotData& data, int body,
                                            const Eigen::Vector3d& point_W);
 
-/// Rolling contact of a wheel of radius r on terrain with unit normal n (DESIGN.md contact
+/// Rolling contact of a wheel of radius r on terrain with unit normal n (docs/model.md contact
 /// frame): a = wheel axis in W, x = (a x n)/|a x n|, y = a, z = x x y, contact point
 /// p_c = p_w - r z. J_point is the Jacobian of the wheel's material point at p_c (its velocity
 /// is the slip velocity, zero when rolling), and jdotv_point = d/dt(J_point) v, which includes

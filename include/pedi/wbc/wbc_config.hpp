@@ -60,7 +60,7 @@ struct WbcConfig {
   int qp_max_iterations = 200;
   bool qp_warm_start = true;
   /// Fallback when the QP fails or the input is invalid: tau = -d * qdot_joint, clamped to the
-  /// torque limits (d in N m s/rad; FACTS sec. 6.2: the Tron1 stop command is Kd = 1.0).
+  /// torque limits (d in N m s/rad; docs/tron1.md sec. 6.2: the Tron1 stop command is Kd = 1.0).
   double fallback_joint_damping = 1.0;
 
   /// Tron1 defaults (the member initialisers, with the torso point of TrbParams::tron1()).
