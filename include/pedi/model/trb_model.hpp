@@ -2,7 +2,7 @@
 // The TRB / TRBO-1D / planar TRBO models as Eigen objects (see docs/model.md).
 //
 //   pedi::TrbModel trb(pedi::TrbParams::tron1());
-//   pedi::TrbModel::State x = pedi::TrbModel::standingState(trb.params(), 0.0);
+//   pedi::TrbModel::State x = pedi::trbStandingState(trb.params());
 //   auto x_next = trb.step(x, u, 0.02);
 
 #include <Eigen/Core>
