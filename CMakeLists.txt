@@ -5,10 +5,10 @@ project(pedipulation VERSION 0.1.0 LANGUAGES CXX)
 option(PEDI_BUILD_TESTS "Build the GoogleTest suites (CTest)" ON)
 option(PEDI_BUILD_EXAMPLES "Build the example programs" ON)
 option(PEDI_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
-option(PEDI_BUILD_SIM "Build the MuJoCo simulation harness (pedipulation::sim)" ON)
 option(PEDI_NATIVE "Compile with -march=native (benchmarks print whether it was on)" OFF)
 option(PEDI_WARNINGS_AS_ERRORS "Treat -Wall -Wextra warnings as errors (CI turns this on)" OFF)
 option(PEDI_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+# PEDI_BUILD_SIM (the MuJoCo harness) is defined below, once MuJoCo has been looked for.
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -39,6 +39,16 @@ if(PEDI_SANITIZE)
 endif()
 
 include(PediDependencies)
+include(PediMujoco)
+# The MuJoCo harness is built by default when MuJoCo is installed; asking for it without MuJoCo
+# is an error (below).
+pedi_find_mujoco()
+if(TARGET mujoco::mujoco)
+  set(_pedi_sim_default ON)
+else()
+  set(_pedi_sim_default OFF)
+endif()
+option(PEDI_BUILD_SIM "Build the MuJoCo simulation harness (pedipulation::sim)" ${_pedi_sim_default})
 
 # ---- the library ---------------------------------------------------------------------------
 # Every .cpp under src/ except the MuJoCo harness (src/sim) is part of pedipulation.
@@ -56,26 +66,18 @@ target_include_directories(pedipulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Public headers need Eigen only; every other dependency stays behind the shared library.
 target_link_libraries(pedipulation
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT NLopt::nlopt urdfdom::urdfdom_model SuiteSparse::cholmod yaml-cpp
-          Threads::Threads)
+  PRIVATE PkgConfig::IPOPT NLopt::nlopt urdfdom::urdfdom_model yaml-cpp Threads::Threads)
 # Generated straight-line code: no errno from sqrt (its inputs are positive by construction).
 file(GLOB PEDI_GENERATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/generated/*.cpp)
 set_source_files_properties(${PEDI_GENERATED_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")
 target_compile_definitions(pedipulation PRIVATE PEDI_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 
 if(PEDI_BUILD_SIM)
-  find_package(mujoco 2.2 REQUIRED CONFIG)
-  # Debian's libmujoco-dev 2.2.2 exports /usr/include/libqhull_r/ as an include directory of
-  # mujoco::mujoco, which exists only with libqhull-dev; CMake refuses to generate targets that
-  # name a missing include directory, so keep only the directories that exist.
-  get_target_property(_pedi_mj_inc mujoco::mujoco INTERFACE_INCLUDE_DIRECTORIES)
-  set(_pedi_mj_inc_ok "")
-  foreach(_d IN LISTS _pedi_mj_inc)
-    if(EXISTS "${_d}")
-      list(APPEND _pedi_mj_inc_ok "${_d}")
-    endif()
-  endforeach()
-  set_target_properties(mujoco::mujoco PROPERTIES INTERFACE_INCLUDE_DIRECTORIES "${_pedi_mj_inc_ok}")
+  if(NOT TARGET mujoco::mujoco)
+    message(FATAL_ERROR "PEDI_BUILD_SIM is ON but MuJoCo >= 2.2 was not found (Debian: "
+                        "libmujoco-dev, installed by scripts/install_deps.sh). Install it, point "
+                        "CMAKE_PREFIX_PATH at it, or configure with -DPEDI_BUILD_SIM=OFF.")
+  endif()
   file(GLOB_RECURSE PEDI_SIM_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/sim/*.cpp)
   if(PEDI_SIM_SOURCES)
     add_library(pedipulation_sim SHARED ${PEDI_SIM_SOURCES})
