@@ -58,6 +58,9 @@ add_library(pedipulation SHARED ${PEDI_SOURCES})
 add_library(pedipulation::pedipulation ALIAS pedipulation)
 set_target_properties(pedipulation PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
                                               EXPORT_NAME pedipulation)
+# The public headers are C++17: a consumer gets the standard with the target (clang 14 defaults
+# to C++14).
+target_compile_features(pedipulation PUBLIC cxx_std_17)
 target_include_directories(pedipulation PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
