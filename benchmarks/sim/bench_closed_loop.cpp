@@ -31,7 +31,7 @@ struct Loop {
     sim = std::make_unique<pedi::sim::MujocoSim>(pedi::sim::sceneFile("scene_flat.xml"), robot);
     sim->reset(
         pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
-    ctrl = std::make_unique<pedi::LocomotionController>(robot, pedi::rbd::trbParams(robot), cfg);
+    ctrl = std::make_unique<pedi::LocomotionController>(robot, pedi::rbd::trbParamsFromUrdf(robot), cfg);
     loop = std::make_unique<pedi::sim::ClosedLoopRunner>(*sim, *ctrl);
     loop->run(1.0);  // stand up to speed before timing
     pedi::LocomotionCommand c;

@@ -12,9 +12,9 @@
 #include <string>
 #include <vector>
 
+#include "pedi/qp/dense_qp.hpp"
+#include "pedi/qp/ipopt_qp.hpp"
 #include "pedi/rbd/robot_model.hpp"
-#include "pedi/solvers/dense_qp.hpp"
-#include "pedi/solvers/ipopt_qp.hpp"
 #include "pedi/wbc/wbc.hpp"
 #include "qp/qp_test_problems.hpp"
 #include "wbc/wbc_test_util.hpp"
@@ -123,7 +123,7 @@ void runWbc(benchmark::State& state, bool warm, bool eliminate) {
     state.SetIterationTime(us * 1e-6);
     if (samples.size() < samples.capacity()) samples.push_back(us);
     iters += c.qp_iterations;
-    fails += c.status != pedi::WbcStatus::Ok;
+    fails += c.status != pedi::WbcStatus::Solved;
     k = (k + 1) % tr.states.size();
   }
   setPercentiles(state, samples);

@@ -84,7 +84,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
-  const pedi::TrbParams params = pedi::rbd::trbParams(robot);
+  const pedi::TrbParams params = pedi::rbd::trbParamsFromUrdf(robot);
   pedi::sim::CsvLog table(
       out_dir + "/push_recovery.csv",
       {"direction", "impulse_Ns", "survived", "max_tilt_rad", "min_base_z_m", "max_travel_m"});

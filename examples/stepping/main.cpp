@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
-  const pedi::TrbParams params = pedi::rbd::trbParams(robot);
+  const pedi::TrbParams params = pedi::rbd::trbParamsFromUrdf(robot);
   const Part parts[] = {
       {"flat", "scene_flat.xml", 0, offset, pedi::ContactMode::Ground, 0.0},
       {"object", "scene_desk.xml", 1, -0.15, pedi::ContactMode::Object, 0.02},

@@ -131,7 +131,7 @@ int main(int argc, char** argv) {
     }
   }
   const auto robot = pedi::rbd::RobotModel::fromUrdfFile(pedi::sim::sceneFile("tron1.urdf"));
-  const pedi::TrbParams params = pedi::rbd::trbParams(robot);
+  const pedi::TrbParams params = pedi::rbd::trbParamsFromUrdf(robot);
   pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_cones.xml"), robot, sim_cfg);
   sim.reset(
       pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
@@ -207,7 +207,7 @@ int main(int argc, char** argv) {
              q[2], m.rpy.y(), m.rpy.z(), double(st.last_nmpc_iterations),
              1e3 * st.last_nmpc_solve_time_s,
              st.last_nmpc_status == pedi::NmpcStatus::Solved ? 1.0 : 0.0,
-             loop.lastWbcCommand().status == pedi::WbcStatus::Ok ? 1.0 : 0.0});
+             loop.lastWbcCommand().status == pedi::WbcStatus::Solved ? 1.0 : 0.0});
     if (seg >= 0) {
       se_v[seg] += std::pow(m.forward_speed_mps - prof.v(t), 2);
       se_w[seg] += std::pow(m.omega_W.z() - prof.w(t), 2);

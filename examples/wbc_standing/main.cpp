@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
       sim.trueState(s.q, s.v);
       const pedi::WbcCommand& c = wbc.solve(s, ref);
       ++ticks;
-      not_ok += c.status != pedi::WbcStatus::Ok;
+      not_ok += c.status != pedi::WbcStatus::Solved;
       max_iters = std::max(max_iters, double(c.qp_iterations));
       cmd.tau_ff = c.tau;
       sim.setCommand(cmd);

@@ -19,12 +19,6 @@ double smoothStep(double s) {
   return s * s * (3.0 - 2.0 * s);
 }
 
-WheelMode wheelMode(ContactMode m) {
-  return m == ContactMode::Swing    ? WheelMode::Swing
-         : m == ContactMode::Object ? WheelMode::Object
-                                    : WheelMode::Ground;
-}
-
 }  // namespace
 
 LocomotionConfig LocomotionConfig::tron1() {
@@ -70,7 +64,8 @@ LocomotionController::~LocomotionController() { stopPlannerThread(); }
 void LocomotionController::buildReference(double t, const LocomotionCommand& cmd) {
   const int N = cfg_.nmpc.horizon, nq = nmpc_->nx() / 2;
   const double dt = cfg_.nmpc.dt;
-  nmpc_->fillVelocityReference(x0_, cmd.forward_speed_mps, cmd.yaw_rate_radps, ref_);
+  // false only for a non-finite x0_, which solve() then reports (InvalidState, fallback).
+  (void)nmpc_->fillVelocityReference(x0_, cmd.forward_speed_mps, cmd.yaw_rate_radps, ref_);
   const StepCommand& st = cmd.step;
   const bool stepping = st.wheel == 0 || st.wheel == 1;
   const double object_top = cfg_.nmpc.limits.object_top_height;
@@ -78,7 +73,7 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
     // The step is over: the wheel stays where it landed.
     stance_offset_m_[st.wheel] = st.lateral_offset_m;
     stance_height_m_[st.wheel] = st.landing_mode == ContactMode::Object ? object_top : 0.0;
-    stance_mode_[st.wheel] = wheelMode(st.landing_mode);
+    stance_mode_[st.wheel] = st.landing_mode;
   }
   // Anchor the reference at the measured wheels, not at the torso: the torso's own lateral
   // shifts (over a stance wheel) must not drag the wheel references along.
@@ -103,7 +98,7 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
     const double yaw = xr[trb::kTorsoEuler + 2];
     const Eigen::Vector3d lateral(-std::sin(yaw), std::cos(yaw), 0.0);
     std::array<double, 2> offset = stance_offset_m_, surface = stance_height_m_, arc{0.0, 0.0};
-    std::array<WheelMode, 2> mode = stance_mode_;
+    std::array<ContactMode, 2> mode = stance_mode_;
     double support = 0.0;  // 0: both wheels carry, 1: the COM over the stance wheel
     if (stepping && st.touchdown_time_s > st.lift_time_s) {
       const int i = st.wheel;
@@ -114,7 +109,7 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
         offset[i] = (1.0 - b) * stance_offset_m_[i] + b * st.lateral_offset_m;
         surface[i] = (1.0 - b) * stance_height_m_[i] + b * land_h;
         if (sigma < 1.0) arc[i] = st.lift_height_m * std::sin(M_PI * sigma);
-        mode[i] = sigma < 1.0 ? WheelMode::Swing : wheelMode(st.landing_mode);
+        mode[i] = sigma < 1.0 ? ContactMode::Swing : st.landing_mode;
       }
       // The COM arrives over the stance wheel support_hold before lift-off and leaves it
       // support_hold after touchdown.
@@ -149,7 +144,7 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
       schedule_[k].wheel = mode;
       Eigen::VectorXd& ur = ref_.u[k];
       for (int i = 0; i < 2; ++i)
-        if (mode[i] == WheelMode::Swing) ur.segment<3>(trb::grf(i)).setZero();
+        if (mode[i] == ContactMode::Swing) ur.segment<3>(trb::grf(i)).setZero();
     }
   }
   // The velocities of the shifts, so that the reference is consistent with itself.
@@ -231,7 +226,7 @@ const WbcCommand& LocomotionController::computeTorques(double t, const WbcState&
   }
   const WbcCommand& c = wbc_->solve(state, wbc_ref_);
   ++stats_.wbc_ticks;
-  if (c.status != WbcStatus::Ok) ++stats_.wbc_failures;
+  if (c.status != WbcStatus::Solved) ++stats_.wbc_failures;
   stats_.nmpc_solves = planner_solves_.load(std::memory_order_relaxed);
   stats_.nmpc_failures = planner_failures_.load(std::memory_order_relaxed);
   stats_.last_nmpc_status = static_cast<NmpcStatus>(last_status_.load(std::memory_order_relaxed));

@@ -74,10 +74,7 @@ void wbcReferenceFromPlan(const TrbPlan& plan, double t, const TrbParams& params
     w.velocity = vel(trb::wheelPos(i));
     w.acceleration = acc(trb::wheelPos(i));
     w.force = u.segment<3>(trb::grf(i));
-    const WheelMode m = plan.modes[k].wheel[static_cast<std::size_t>(i)];
-    w.mode = m == WheelMode::Swing    ? ContactMode::Swing
-             : m == WheelMode::Object ? ContactMode::Object
-                                      : ContactMode::Ground;
+    w.mode = plan.modes[k].wheel[static_cast<std::size_t>(i)];
     w.track_position = true;
   }
 }

@@ -28,66 +28,32 @@ double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-void require(bool ok, const std::string& what) {
-  if (!ok) throw std::invalid_argument("NmpcConfig: " + what);
-}
 }  // namespace
 
 const char* toString(NmpcStatus s) {
   switch (s) {
     case NmpcStatus::Solved:
-      return "solved";
+      return "Solved";
     case NmpcStatus::MaxIterations:
-      return "max iterations (best iterate)";
+      return "MaxIterations";
     case NmpcStatus::TimeLimit:
-      return "time limit (best iterate)";
+      return "TimeLimit";
     case NmpcStatus::RtiStep:
-      return "real-time iteration";
+      return "RtiStep";
     case NmpcStatus::Infeasible:
-      return "infeasible";
-    case NmpcStatus::SolverFailed:
-      return "solver failed";
+      return "Infeasible";
+    case NmpcStatus::NumericalFailure:
+      return "NumericalFailure";
     case NmpcStatus::InvalidState:
-      return "invalid state";
+      return "InvalidState";
     case NmpcStatus::InvalidReference:
-      return "invalid reference";
+      return "InvalidReference";
     case NmpcStatus::InvalidSchedule:
-      return "invalid schedule";
+      return "InvalidSchedule";
     case NmpcStatus::NotPrepared:
-      return "not prepared";
+      return "NotPrepared";
   }
-  return "?";
-}
-
-void NmpcConfig::validate() const {
-  require(horizon >= 2, "horizon must be >= 2");
-  require(std::isfinite(dt) && dt > 0.0, "dt must be positive");
-  require(dare_discount > 0.0 && dare_discount <= 1.0, "dare_discount must be in (0, 1]");
-  require(terminal_scale >= 0.0, "terminal_scale must be >= 0");
-  require(max_iterations >= 1, "max_iterations must be >= 1");
-  require(tol > 0.0, "tol must be positive");
-  require(time_limit_s > 0.0, "time_limit_s must be positive");
-  require(accept_primal_residual > 0.0, "accept_primal_residual must be positive");
-  const NmpcLimits& L = limits;
-  require(L.leg_force_max > 0.0 && L.wheel_torque_max > 0.0 && L.lambda_z_max > 0.0,
-          "limits must be positive");
-  require(L.mu_wheel_ground > 0.0 && L.mu_wheel_object > 0.0 && L.mu_object_ground >= 0.0,
-          "friction coefficients must be positive");
-  require(L.swing_clearance >= 0.0 && L.swing_ramp_stages >= 1, "swing clearance / ramp");
-  const NmpcWeights& w = weights;
-  const int nx = model == NmpcModel::Trbo1d ? trbo1d::kNx : trb::kNx;
-  const int nu = model == NmpcModel::Trbo1d ? trbo1d::kNu : trb::kNu;
-  require(w.Q_diag.size() == 0 || (w.Q_diag.size() == nx && (w.Q_diag.array() >= 0).all()),
-          "weights.Q_diag must be empty or nx non-negative values");
-  require(w.R_diag.size() == 0 || (w.R_diag.size() == nu && (w.R_diag.array() > 0).all()),
-          "weights.R_diag must be empty or nu positive values");
-  for (double v :
-       {w.torso_pos_xy, w.torso_pos_z, w.torso_roll_pitch, w.torso_yaw, w.wheel_pos_xy,
-        w.wheel_pos_z, w.wheel_angle, w.torso_vel_xy, w.torso_vel_z, w.torso_rate_roll_pitch,
-        w.torso_rate_yaw, w.wheel_vel, w.wheel_spin_rate, w.object_pos, w.object_vel})
-    require(std::isfinite(v) && v >= 0.0, "state weights must be >= 0");
-  for (double v : {w.leg_force, w.wheel_torque, w.grf, w.object_force})
-    require(std::isfinite(v) && v > 0.0, "input weights must be > 0");
+  return "Unknown";
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -260,17 +226,20 @@ NmpcReference Nmpc::makeReference() const {
   return r;
 }
 
-void Nmpc::fillVelocityReference(const Eigen::Ref<const VectorXd>& x0, double v, double w,
+bool Nmpc::fillVelocityReference(const Eigen::Ref<const VectorXd>& x0, double v, double w,
                                  NmpcReference& ref) const {
   const int N = cfg_.horizon, nq = nx_ / 2;
-  if (x0.size() != nx_ || static_cast<int>(ref.x.size()) != N + 1 ||
-      static_cast<int>(ref.u.size()) != N)
-    return;
+  if (x0.size() != nx_ || !x0.allFinite() || !std::isfinite(v) || !std::isfinite(w) ||
+      static_cast<int>(ref.x.size()) != N + 1 || static_cast<int>(ref.u.size()) != N)
+    return false;
+  for (const VectorXd& xr : ref.x)
+    if (xr.size() != nx_) return false;
+  for (const VectorXd& ur : ref.u)
+    if (ur.size() != nu_) return false;
   const double yaw0 = x0[trb::kTorsoEuler + 2];
   const double px = x0[trb::kTorsoPos], py = x0[trb::kTorsoPos + 1];
   const double rw = params_.wheel_radius_m;
   for (int k = 0; k <= N; ++k) {
-    if (ref.x[k].size() != nx_) continue;
     const double t = k * cfg_.dt, yaw = yaw0 + w * t;
     Eigen::Vector2d p;
     if (std::abs(w) < 1e-9)
@@ -299,8 +268,8 @@ void Nmpc::fillVelocityReference(const Eigen::Ref<const VectorXd>& x0, double v,
       xr[nq + trbo1d::kObjectPos] = 0.0;
     }
   }
-  for (int k = 0; k < N; ++k)
-    if (ref.u[k].size() == nu_) ref.u[k] = term_.u_nominal;
+  for (int k = 0; k < N; ++k) ref.u[k] = term_.u_nominal;
+  return true;
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -316,13 +285,13 @@ NmpcStatus Nmpc::checkSchedule(const ContactSchedule& s, const char** why) const
     for (int i = 0; i < 2; ++i)
       if (static_cast<int>(m.wheel[i]) > 2) return bad("unknown wheel mode");
     if (static_cast<int>(m.object) > 1) return bad("unknown object mode");
-    if (m.wheel[0] == WheelMode::Swing && m.wheel[1] == WheelMode::Swing)
+    if (m.wheel[0] == ContactMode::Swing && m.wheel[1] == ContactMode::Swing)
       return bad("both wheels in swing (no support)");
     if (m.slide_direction != 1 && m.slide_direction != -1)
       return bad("slide direction must be +1 or -1");
     if (!trbo && m.object == ObjectMode::Slip) return bad("object slip needs the TRBO-1D model");
-    if (trbo && m.object == ObjectMode::Slip && m.wheel[0] != WheelMode::Object &&
-        m.wheel[1] != WheelMode::Object)
+    if (trbo && m.object == ObjectMode::Slip && m.wheel[0] != ContactMode::Object &&
+        m.wheel[1] != ContactMode::Object)
       return bad("object slip without a wheel on the object is infeasible");
   }
   if (why) *why = "";
@@ -449,7 +418,7 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
         break;
       case ocp::SolverStatus::MaxIterations:
         if (!finite)
-          fallback(NmpcStatus::SolverFailed, "iteration limit with a non-finite iterate");
+          fallback(NmpcStatus::NumericalFailure, "iteration limit with a non-finite iterate");
         else if (!(st.primal_residual <= cfg_.accept_primal_residual))
           fallback(NmpcStatus::MaxIterations, "iteration limit: best iterate infeasible");
         else
@@ -457,7 +426,7 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
         break;
       case ocp::SolverStatus::TimeLimit:
         if (!finite)
-          fallback(NmpcStatus::SolverFailed, "time limit with a non-finite iterate");
+          fallback(NmpcStatus::NumericalFailure, "time limit with a non-finite iterate");
         else if (!(st.primal_residual <= cfg_.accept_primal_residual))
           fallback(NmpcStatus::TimeLimit, "time limit: best iterate infeasible");
         else
@@ -469,7 +438,7 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
       case ocp::SolverStatus::NumericalFailure:
       case ocp::SolverStatus::InvalidInput:
       case ocp::SolverStatus::NotSupported:
-        fallback(NmpcStatus::SolverFailed, ocp::toString(s));
+        fallback(NmpcStatus::NumericalFailure, ocp::toString(s));
         break;
     }
     sol_.stats.warm_started = warm;
@@ -503,7 +472,7 @@ NmpcStatus Nmpc::prepare(const NmpcReference& ref, const ContactSchedule& schedu
     solver_->shift();  // shifts the slacks too, which prepare() does not recompute
   }
   const ocp::SolverStatus s = solver_->prepare();
-  if (s != ocp::SolverStatus::Solved) return NmpcStatus::SolverFailed;
+  if (s != ocp::SolverStatus::Solved) return NmpcStatus::NumericalFailure;
   prepared_ = true;
   return NmpcStatus::Solved;
 }
@@ -522,7 +491,7 @@ const NmpcSolution& Nmpc::feedback(const Eigen::Ref<const VectorXd>& x0) {
     if (s == ocp::SolverStatus::Solved && finite)
       copySolution(NmpcStatus::RtiStep, "real-time iteration");
     else
-      fallback(NmpcStatus::SolverFailed, "real-time iteration failed");
+      fallback(NmpcStatus::NumericalFailure, "real-time iteration failed");
     sol_.stats.solver_status = s;
     sol_.stats.iterations = 1;
     sol_.stats.warm_started = true;

@@ -130,9 +130,9 @@ NmpcStageModel::NmpcStageModel(const TrbParams& params, const NmpcConfig& config
   setSchedule(ContactSchedule(N_));
 }
 
-double NmpcStageModel::mu(WheelMode m) const {
+double NmpcStageModel::mu(ContactMode m) const {
   const double mu0 =
-      m == WheelMode::Object ? cfg_.limits.mu_wheel_object : cfg_.limits.mu_wheel_ground;
+      m == ContactMode::Object ? cfg_.limits.mu_wheel_object : cfg_.limits.mu_wheel_ground;
   return cfg_.limits.friction_pyramid_inscribed ? mu0 / std::sqrt(2.0) : mu0;
 }
 
@@ -151,8 +151,8 @@ void NmpcStageModel::setSchedule(const ContactSchedule& s) {
   for (int k = 0; k < n; ++k) mode_[k] = s[k];
   for (int k = n; k <= N_; ++k) mode_[k] = n > 0 ? s[n - 1] : StageMode{};
   for (int k = 0; k <= N_; ++k) {
-    p_[k][g::kPOnObject0] = mode_[k].wheel[0] == WheelMode::Object ? 1.0 : 0.0;
-    p_[k][g::kPOnObject1] = mode_[k].wheel[1] == WheelMode::Object ? 1.0 : 0.0;
+    p_[k][g::kPOnObject0] = mode_[k].wheel[0] == ContactMode::Object ? 1.0 : 0.0;
+    p_[k][g::kPOnObject1] = mode_[k].wheel[1] == ContactMode::Object ? 1.0 : 0.0;
   }
   for (int k = 0; k <= N_; ++k) buildRows(k);
 }
@@ -170,7 +170,7 @@ void NmpcStageModel::buildRows(int k) {
     const StageMode& m = mode_[k];
     for (int i = 0; i < 2; ++i)
       for (int a = 0; a < 3; ++a)
-        eq(m.wheel[i] == WheelMode::Swing ? Row::SwingForce : Row::RollingContact, i, a, 0.0);
+        eq(m.wheel[i] == ContactMode::Swing ? Row::SwingForce : Row::RollingContact, i, a, 0.0);
     if (trbo_) {
       if (m.object == ObjectMode::Stick)
         eq(Row::ObjectStick, 0, 0, 0.0);
@@ -179,14 +179,14 @@ void NmpcStageModel::buildRows(int k) {
     }
     if (k >= 1)
       for (int i = 0; i < 2; ++i)
-        if (mode_[k - 1].wheel[i] == WheelMode::Swing && m.wheel[i] != WheelMode::Swing) {
-          const bool obj = trbo_ && m.wheel[i] == WheelMode::Object;
+        if (mode_[k - 1].wheel[i] == ContactMode::Swing && m.wheel[i] != ContactMode::Swing) {
+          const bool obj = trbo_ && m.wheel[i] == ContactMode::Object;
           for (int a = 0; a < 3; ++a) eq(Row::TouchdownVel, i, a, obj ? 1.0 : 0.0);
           eq(Row::TouchdownHeight, i, 0,
-             m.wheel[i] == WheelMode::Object ? L.object_top_height : L.ground_height);
+             m.wheel[i] == ContactMode::Object ? L.object_top_height : L.ground_height);
         }
     for (int i = 0; i < 2; ++i)
-      if (m.wheel[i] != WheelMode::Swing) {
+      if (m.wheel[i] != ContactMode::Swing) {
         const double mui = mu(m.wheel[i]);
         for (int f = 0; f < 4; ++f) in(Row::FrictionFace, i, f, mui);
         in(Row::NormalMax, i, 0, L.lambda_z_max);
@@ -203,7 +203,7 @@ void NmpcStageModel::buildRows(int k) {
   // Swing clearance on the interior states x_k of a swing phase (docs/nmpc.md).
   if (k >= 1 && L.swing_clearance > 0.0) {
     for (int i = 0; i < 2; ++i) {
-      auto swing = [&](int s) { return mode_[std::min(s, N_ - 1)].wheel[i] == WheelMode::Swing; };
+      auto swing = [&](int s) { return mode_[std::min(s, N_ - 1)].wheel[i] == ContactMode::Swing; };
       if (!swing(k - 1) || (k < N_ && !swing(k))) continue;
       int a = k - 1;
       while (a > 0 && swing(a - 1)) --a;  // first swing stage (lift-off state x_a)

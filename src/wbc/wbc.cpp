@@ -23,8 +23,8 @@ bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
 
 const char* toString(WbcStatus status) {
   switch (status) {
-    case WbcStatus::Ok:
-      return "Ok";
+    case WbcStatus::Solved:
+      return "Solved";
     case WbcStatus::InvalidInput:
       return "InvalidInput";
     case WbcStatus::QpFailed:
@@ -314,7 +314,7 @@ struct Wbc::Impl {
       fallback(s, WbcStatus::QpFailed);
       return cmd;
     }
-    cmd.status = WbcStatus::Ok;
+    cmd.status = WbcStatus::Solved;
     cmd.fallback = false;
     cmd.tau = res.z.segment(off_tau, nj);
     for (int i = 0; i < 2; ++i) {

@@ -18,7 +18,7 @@ namespace {
 
 struct Fixture {
   rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(test::controlUrdfPath());
-  TrbParams params = rbd::trbParams(robot);
+  TrbParams params = rbd::trbParamsFromUrdf(robot);
   WbcState state = test::standingState(robot);
 };
 
@@ -94,7 +94,7 @@ TEST(LocomotionController, BadStatesGetStatusesNotExceptions) {
   EXPECT_TRUE(ctrl.nmpc().solution().ok())
       << toString(ctrl.nmpc().solution().status) << ": " << ctrl.nmpc().solution().message;
   ctrl.activatePlan();
-  EXPECT_EQ(ctrl.computeTorques(0.01, f.state).status, WbcStatus::Ok);
+  EXPECT_EQ(ctrl.computeTorques(0.01, f.state).status, WbcStatus::Solved);
   EXPECT_TRUE(ctrl.activePlan().valid);  // the WBC side picked it up at that tick
 }
 
@@ -114,8 +114,8 @@ TEST(LocomotionController, StepCommandBecomesASwingScheduleAndALiftedReference) 
   for (int k = 0; k < s.size(); ++k) {
     const double tk = k * dt;
     const bool swing = tk >= 0.1 - 1e-9 && tk < 0.3 - 1e-9;
-    EXPECT_EQ(s[k].wheel[1], swing ? WheelMode::Swing : WheelMode::Ground) << k;
-    EXPECT_EQ(s[k].wheel[0], WheelMode::Ground) << k;
+    EXPECT_EQ(s[k].wheel[1], swing ? ContactMode::Swing : ContactMode::Ground) << k;
+    EXPECT_EQ(s[k].wheel[0], ContactMode::Ground) << k;
   }
   // Mid-swing the right wheel's reference is lifted; after landing it is 5 cm further right.
   const NmpcReference& r = ctrl.nmpcReference();

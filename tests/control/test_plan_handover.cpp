@@ -27,7 +27,8 @@ TrbPlan randomPlan(int N, std::mt19937& rng) {
     for (int i = 0; i < trb::kNx; ++i) x[i] = U(rng);
   for (auto& u : p.u)
     for (int i = 0; i < trb::kNu; ++i) u[i] = U(rng);
-  for (int k = 0; k < N; ++k) p.modes[k].wheel[1] = k % 3 ? WheelMode::Ground : WheelMode::Swing;
+  for (int k = 0; k < N; ++k)
+    p.modes[k].wheel[1] = k % 3 ? ContactMode::Ground : ContactMode::Swing;
   p.torso_point_offset_W = Eigen::Vector3d(0.01, -0.02, 0.03);
   p.valid = true;
   return p;

@@ -33,7 +33,7 @@ WbcState randomState(const rbd::RobotModel& robot, std::mt19937& rng) {
 
 TEST(TrbStateMapping, KeepsTheRobotsCentreOfMass) {
   const auto robot = rbd::RobotModel::fromUrdfFile(test::controlUrdfPath());
-  const TrbParams p = rbd::trbParams(robot);
+  const TrbParams p = rbd::trbParamsFromUrdf(robot);
   TrbStateMapping map(robot, p, WbcConfig::tron1());
   rbd::RobotData data(robot);
   std::mt19937 rng(3);
@@ -54,7 +54,7 @@ TEST(TrbStateMapping, KeepsTheRobotsCentreOfMass) {
 
 TEST(TrbStateMapping, RatesAreTheDerivativesOfThePositions) {
   const auto robot = rbd::RobotModel::fromUrdfFile(test::controlUrdfPath());
-  const TrbParams p = rbd::trbParams(robot);
+  const TrbParams p = rbd::trbParamsFromUrdf(robot);
   TrbStateMapping map(robot, p, WbcConfig::tron1());
   std::mt19937 rng(5);
   Eigen::VectorXd x(trb::kNx), xp(trb::kNx), xm(trb::kNx);
@@ -81,7 +81,7 @@ TEST(TrbStateMapping, RatesAreTheDerivativesOfThePositions) {
 
 TEST(TrbStateMapping, SpinRateIsTheWheelJointRateWhenOnlyTheWheelTurns) {
   const auto robot = rbd::RobotModel::fromUrdfFile(test::controlUrdfPath());
-  TrbStateMapping map(robot, rbd::trbParams(robot), WbcConfig::tron1());
+  TrbStateMapping map(robot, rbd::trbParamsFromUrdf(robot), WbcConfig::tron1());
   WbcState s = test::standingState(robot);
   const int jl = robot.jointId("wheel_L_Joint"), jr = robot.jointId("wheel_R_Joint");
   s.v[robot.joints()[jl].idx_v] = 3.0;
@@ -94,7 +94,7 @@ TEST(TrbStateMapping, SpinRateIsTheWheelJointRateWhenOnlyTheWheelTurns) {
 
 TEST(TrbStateMapping, YawIsUnwrappedAcrossPi) {
   const auto robot = rbd::RobotModel::fromUrdfFile(test::controlUrdfPath());
-  TrbStateMapping map(robot, rbd::trbParams(robot), WbcConfig::tron1());
+  TrbStateMapping map(robot, rbd::trbParamsFromUrdf(robot), WbcConfig::tron1());
   WbcState s = test::standingState(robot);
   Eigen::VectorXd x(trb::kNx);
   double prev = 0.0;
@@ -113,7 +113,7 @@ TEST(TrbStateMapping, YawIsUnwrappedAcrossPi) {
 
 TEST(TrbStateMapping, RejectsBadStatesWithoutTouchingTheOutput) {
   const auto robot = rbd::RobotModel::fromUrdfFile(test::controlUrdfPath());
-  TrbStateMapping map(robot, rbd::trbParams(robot), WbcConfig::tron1());
+  TrbStateMapping map(robot, rbd::trbParamsFromUrdf(robot), WbcConfig::tron1());
   WbcState s = test::standingState(robot);
   Eigen::VectorXd x = Eigen::VectorXd::Constant(trb::kNx, 7.0);
   s.v[4] = NAN;
@@ -125,7 +125,7 @@ TEST(TrbStateMapping, RejectsBadStatesWithoutTouchingTheOutput) {
 
 TEST(TrbStateMapping, RefusesParametersOfAnotherRobot) {
   const auto robot = rbd::RobotModel::fromUrdfFile(test::controlUrdfPath());
-  TrbParams p = rbd::trbParams(robot);
+  TrbParams p = rbd::trbParamsFromUrdf(robot);
   p.torso_mass_kg += 2.0;
   EXPECT_THROW(TrbStateMapping(robot, p, WbcConfig::tron1()), std::invalid_argument);
 }

@@ -36,7 +36,7 @@ struct Errors {
 
 struct Rig {
   rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
-  TrbParams params = rbd::trbParams(robot);
+  TrbParams params = rbd::trbParamsFromUrdf(robot);
   LocomotionConfig cfg = LocomotionConfig::tron1();
   sim::MujocoSimConfig sim_cfg;
   std::unique_ptr<sim::MujocoSim> sim;
@@ -263,7 +263,7 @@ TEST(EstimatorSim, ClosedLoopOnTheEstimateDrives) {
   sim_cfg.noise = sim::SensorNoise::tron1();
   sim::MujocoSim sim(sim::sceneFile("scene_flat.xml"), robot, sim_cfg);
   sim.reset(sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
-  LocomotionController ctrl(robot, rbd::trbParams(robot), cfg);
+  LocomotionController ctrl(robot, rbd::trbParamsFromUrdf(robot), cfg);
   sim::ClosedLoopConfig loop_cfg;
   loop_cfg.use_estimator = true;
   sim::ClosedLoopRunner loop(sim, ctrl, loop_cfg);

@@ -5,5 +5,6 @@ pedi_add_gtest(test_nmpc_robustness SOURCES test_nmpc_robustness.cpp LIBS pedi_t
 pedi_add_gtest(test_nmpc_hessian SOURCES test_nmpc_hessian.cpp)
 pedi_add_gtest(test_nmpc_threads SOURCES test_nmpc_threads.cpp)
 pedi_add_gtest(test_nmpc_chord SOURCES test_nmpc_chord.cpp)
+pedi_add_gtest(test_nmpc_config SOURCES test_nmpc_config.cpp)
 # the Riccati IPM's iterates, bitwise, against recorded values
 pedi_add_gtest(test_riccati_bitwise SOURCES test_riccati_bitwise.cpp)

@@ -7,6 +7,7 @@
 //                   stick for 8 stages, then slip with d = -1
 #include <Eigen/Core>
 #include <cmath>
+#include <stdexcept>
 #include <string>
 
 #include "pedi/model/trb_index.hpp"
@@ -54,17 +55,21 @@ inline void fill(Instance inst, const Nmpc& nmpc, InstanceSetup& s) {
   s.ref = nmpc.makeReference();
   s.schedule = ContactSchedule::ground(N);
   const double dt = nmpc.config().dt;
+  auto velocity = [&](double v, double w) {
+    if (!nmpc.fillVelocityReference(s.x0, v, w, s.ref))
+      throw std::logic_error("fillVelocityReference: wrong sizes");
+  };
   switch (inst) {
     case Instance::StanceForward:
-      nmpc.fillVelocityReference(s.x0, 0.5, 0.0, s.ref);
+      velocity(0.5, 0.0);
       break;
     case Instance::Spin:
-      nmpc.fillVelocityReference(s.x0, 0.0, 2.0, s.ref);
+      velocity(0.0, 2.0);
       break;
     case Instance::LateralStep: {
-      nmpc.fillVelocityReference(s.x0, 0.0, 0.0, s.ref);
+      velocity(0.0, 0.0);
       const int a = std::min(5, N / 5), b = std::min(a + 10, N - 2);  // swing stages [a, b)
-      for (int k = a; k < b; ++k) s.schedule[k].wheel[0] = WheelMode::Swing;
+      for (int k = a; k < b; ++k) s.schedule[k].wheel[0] = ContactMode::Swing;
       const int wy = trb::wheelPos(0) + 1, wz = trb::wheelPos(0) + 2;
       const double dy = 0.08, lift = 0.05;
       for (int k = 0; k <= N; ++k) {
@@ -74,7 +79,7 @@ inline void fill(Instance inst, const Nmpc& nmpc, InstanceSetup& s) {
         if (k > a && k < b) s.ref.x[k][wz] += lift * std::sin(M_PI * ph);
       }
       for (int k = 0; k < N; ++k)
-        if (s.schedule[k].wheel[0] == WheelMode::Swing) {
+        if (s.schedule[k].wheel[0] == ContactMode::Swing) {
           // the right wheel carries everything during the swing
           s.ref.u[k].segment<3>(trb::grf(1)) += s.ref.u[k].segment<3>(trb::grf(0));
           s.ref.u[k].segment<3>(trb::grf(0)).setZero();
@@ -83,10 +88,10 @@ inline void fill(Instance inst, const Nmpc& nmpc, InstanceSetup& s) {
       break;
     }
     case Instance::TrboPush: {
-      nmpc.fillVelocityReference(s.x0, 0.0, 0.0, s.ref);
+      velocity(0.0, 0.0);
       const int ks = std::min(8, N / 3);
       for (int k = 0; k < N; ++k) {
-        s.schedule[k].wheel[1] = WheelMode::Object;
+        s.schedule[k].wheel[1] = ContactMode::Object;
         s.schedule[k].object = k < ks ? ObjectMode::Stick : ObjectMode::Slip;
         s.schedule[k].slide_direction = -1;
       }

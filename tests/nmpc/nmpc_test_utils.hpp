@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "pedi/nmpc/nmpc.hpp"
+#include "pedi/nmpc/testing/nmpc_access.hpp"
 
 namespace pedi::nmpc_test {
 
@@ -12,7 +13,7 @@ namespace pedi::nmpc_test {
 /// equalities, inequalities (g <= 0) and input bounds.
 inline double maxViolation(Nmpc& nmpc, const std::vector<Eigen::VectorXd>& x,
                            const std::vector<Eigen::VectorXd>& u) {
-  ocp::OcpProblem& p = nmpc.problem();
+  ocp::OcpProblem& p = NmpcTestAccess::problem(nmpc);
   ocp::StageModel& m = p.model();
   const int N = p.N(), nx = p.nx(), nu = p.nu();
   double v = (x[0] - p.x0).lpNorm<Eigen::Infinity>();
@@ -62,7 +63,7 @@ inline double relativeDifference(const std::vector<Eigen::VectorXd>& xa,
 /// Active inequality rows and input bounds by value (g > -tol), one flag per row, all stages.
 inline std::vector<bool> activeByValue(Nmpc& nmpc, const std::vector<Eigen::VectorXd>& x,
                                        const std::vector<Eigen::VectorXd>& u, double tol) {
-  ocp::OcpProblem& p = nmpc.problem();
+  ocp::OcpProblem& p = NmpcTestAccess::problem(nmpc);
   ocp::StageModel& m = p.model();
   const int N = p.N(), nx = p.nx(), nu = p.nu();
   std::vector<bool> a;

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "nmpc/nmpc_instances.hpp"
+#include "pedi/nmpc/testing/nmpc_access.hpp"
 
 using namespace pedi;
 using namespace pedi::nmpc_test;
@@ -90,10 +91,10 @@ TEST(NmpcCurvatureReuse, OnlyAShiftedGuessReusesTheCurvatureOnce) {
   InstanceSetup s;
   fill(inst, nmpc, s);
   ASSERT_EQ(nmpc.solve(s.x0, s.ref, s.schedule).status, NmpcStatus::Solved);
-  auto& solver = dynamic_cast<ocp::RiccatiIpmSolver&>(nmpc.solver());
+  auto& solver = dynamic_cast<ocp::RiccatiIpmSolver&>(NmpcTestAccess::solver(nmpc));
   // each solve starts from a pushed state, so that it takes Newton steps
   auto evaluationsSaved = [&](const char* what) {
-    nmpc.problem().x0[trb::kVel + trb::kTorsoPos] += 0.01;
+    NmpcTestAccess::problem(nmpc).x0[trb::kVel + trb::kTorsoPos] += 0.01;
     EXPECT_EQ(solver.solve(), ocp::SolverStatus::Solved) << what;
     EXPECT_GT(solver.stats().iterations, solver.stats().chord_steps) << what;
     const ocp::SolverStats& st = solver.stats();
@@ -117,7 +118,7 @@ TEST(NmpcCurvatureReuse, OnlyAShiftedGuessReusesTheCurvatureOnce) {
   // evaluates the rest (a reused curvature would age one stage per solve)
   solver.shift();
   solver.options().max_iterations = 1;
-  nmpc.problem().x0[trb::kVel + trb::kTorsoPos] += 0.01;
+  NmpcTestAccess::problem(nmpc).x0[trb::kVel + trb::kTorsoPos] += 0.01;
   solver.solve();
   EXPECT_EQ(solver.stats().iterations, 1);
   EXPECT_EQ(solver.stats().curvature_evaluations, 2);  // stages N-1 and N
@@ -136,7 +137,7 @@ TEST(NmpcCurvatureReuse, OnlyAShiftedGuessReusesTheCurvatureOnce) {
   solver.shift();
   ASSERT_EQ(solver.prepare(), ocp::SolverStatus::Solved);
   EXPECT_EQ(solver.stats().curvature_evaluations, 0);
-  ASSERT_EQ(solver.feedback(nmpc.problem().x0), ocp::SolverStatus::Solved);
+  ASSERT_EQ(solver.feedback(NmpcTestAccess::problem(nmpc).x0), ocp::SolverStatus::Solved);
   solver.shift();
   EXPECT_EQ(evaluationsSaved("shift after a Gauss-Newton prepare"), 0);
 }

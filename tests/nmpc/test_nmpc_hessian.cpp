@@ -10,6 +10,7 @@
 #include <random>
 
 #include "nmpc/nmpc_instances.hpp"
+#include "pedi/nmpc/testing/nmpc_access.hpp"
 
 using namespace pedi;
 using namespace pedi::nmpc_test;
@@ -60,7 +61,7 @@ struct SolvedInstance {
     fill(inst, nmpc, s);
     nmpc.solve(s.x0, s.ref, s.schedule);
   }
-  ocp::StageModel& model() { return nmpc.problem().model(); }
+  ocp::StageModel& model() { return NmpcTestAccess::problem(nmpc).model(); }
   // stage k's solution point, x by up to 0.05 and u by up to 5 in each entry
   void perturbedPoint(int k, Eigen::VectorXd& x, Eigen::VectorXd& u) {
     const NmpcSolution& sol = nmpc.solution();

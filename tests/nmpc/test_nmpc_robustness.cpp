@@ -26,7 +26,7 @@ bool allFinite(const NmpcSolution& s) {
 void advance(Nmpc& nmpc, InstanceSetup& s, double push, double v, double w) {
   s.x0 = nmpc.solution().x[1];
   s.x0[trb::kVel + trb::kTorsoPos] += push;
-  nmpc.fillVelocityReference(s.x0, v, w, s.ref);
+  ASSERT_TRUE(nmpc.fillVelocityReference(s.x0, v, w, s.ref));
   s.schedule.shift();
 }
 }  // namespace
@@ -68,6 +68,45 @@ TEST(NmpcRobustness, BadReferenceGivesStatus) {
   EXPECT_TRUE(allFinite(nmpc.solution()));
 }
 
+TEST(NmpcRobustness, VelocityReferenceRejectsWrongSizes) {
+  Nmpc nmpc(TrbParams::tron1());
+  const Eigen::VectorXd x0 = nmpc.stanceState();
+  NmpcReference ref = nmpc.makeReference();
+  ASSERT_TRUE(nmpc.fillVelocityReference(x0, 0.5, 0.5, ref));
+  const NmpcReference good = ref;
+  auto untouched = [&](const NmpcReference& r) {
+    for (int k = 0; k <= nmpc.horizon(); ++k)
+      if (r.x[k] != good.x[k]) return false;
+    return true;
+  };
+  // a wrong x0 (size, NaN) or wrong speeds: false, ref untouched
+  EXPECT_FALSE(nmpc.fillVelocityReference(x0.head(20), 0.0, 0.0, ref));
+  Eigen::VectorXd nan_x0 = x0;
+  nan_x0[0] = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_FALSE(nmpc.fillVelocityReference(nan_x0, 0.0, 0.0, ref));
+  EXPECT_FALSE(nmpc.fillVelocityReference(x0, std::numeric_limits<double>::infinity(), 0.0, ref));
+  EXPECT_TRUE(untouched(ref));
+  // a reference of the wrong shape: false, and nothing written
+  NmpcReference short_ref = ref;
+  short_ref.x.pop_back();
+  EXPECT_FALSE(nmpc.fillVelocityReference(x0, 0.0, 0.0, short_ref));
+  NmpcReference bad_state = ref;
+  bad_state.x[3].resize(5);
+  EXPECT_FALSE(nmpc.fillVelocityReference(x0, 0.0, 0.0, bad_state));
+  EXPECT_EQ(bad_state.x[0], good.x[0]);
+  NmpcReference bad_input = ref;
+  bad_input.u[2].resize(3);
+  EXPECT_FALSE(nmpc.fillVelocityReference(x0, 0.0, 0.0, bad_input));
+  EXPECT_EQ(bad_input.x[1], good.x[1]);
+  // a TRBO reference does not fit a TRB NMPC
+  NmpcConfig trbo_cfg;
+  trbo_cfg.model = NmpcModel::Trbo1d;
+  const Nmpc trbo(TrbParams::tron1(), trbo_cfg);
+  NmpcReference trbo_ref = trbo.makeReference();
+  EXPECT_FALSE(nmpc.fillVelocityReference(x0, 0.0, 0.0, trbo_ref));
+  EXPECT_TRUE(trbo.fillVelocityReference(trbo.stanceState(), 0.5, 0.0, trbo_ref));
+}
+
 TEST(NmpcRobustness, InvalidSchedulesGiveStatus) {
   Nmpc trb(TrbParams::tron1());
   InstanceSetup s;
@@ -75,7 +114,7 @@ TEST(NmpcRobustness, InvalidSchedulesGiveStatus) {
   ContactSchedule bad(trb.horizon() - 1);
   EXPECT_EQ(trb.solve(s.x0, s.ref, bad).status, NmpcStatus::InvalidSchedule);
   bad = s.schedule;
-  bad[4].wheel = {WheelMode::Swing, WheelMode::Swing};
+  bad[4].wheel = {ContactMode::Swing, ContactMode::Swing};
   EXPECT_EQ(trb.solve(s.x0, s.ref, bad).status, NmpcStatus::InvalidSchedule);
   bad = s.schedule;
   bad[4].object = ObjectMode::Slip;  // no object in the TRB model
@@ -86,7 +125,7 @@ TEST(NmpcRobustness, InvalidSchedulesGiveStatus) {
   InstanceSetup t;
   fill(Instance::TrboPush, trbo, t);
   bad = t.schedule;
-  bad[12].wheel[1] = WheelMode::Ground;  // slip, but nothing pushes the object
+  bad[12].wheel[1] = ContactMode::Ground;  // slip, but nothing pushes the object
   EXPECT_EQ(trbo.solve(t.x0, t.ref, bad).status, NmpcStatus::InvalidSchedule);
   bad = t.schedule;
   bad[12].slide_direction = 0;
@@ -111,7 +150,7 @@ TEST(NmpcRobustness, SolverInfeasibleScheduleFallsBackToTheShiftedPlan) {
   std::printf("infeasible: %s (%s), %d iterations\n", toString(f.status), f.message,
               f.stats.iterations);
   EXPECT_FALSE(f.status == NmpcStatus::Solved);
-  EXPECT_TRUE(f.status == NmpcStatus::Infeasible || f.status == NmpcStatus::SolverFailed ||
+  EXPECT_TRUE(f.status == NmpcStatus::Infeasible || f.status == NmpcStatus::NumericalFailure ||
               f.status == NmpcStatus::MaxIterations);
   EXPECT_TRUE(f.fallback);
   EXPECT_FALSE(f.ok());
@@ -171,7 +210,7 @@ TEST(NmpcRti, PrepareFeedbackTracksTheFullSolve) {
     InstanceSetup next = s;
     next.x0 = rti.solution().x[1];
     next.x0[trb::kVel + trb::kTorsoPos] += 0.005;
-    rti.fillVelocityReference(next.x0, 0.5, 0.0, next.ref);
+    ASSERT_TRUE(rti.fillVelocityReference(next.x0, 0.5, 0.0, next.ref));
     ASSERT_EQ(rti.prepare(next.ref, next.schedule), NmpcStatus::Solved);
     const NmpcSolution& r = rti.feedback(next.x0);
     ASSERT_EQ(r.status, NmpcStatus::RtiStep);

@@ -12,6 +12,7 @@
 #include "nmpc/nmpc_test_utils.hpp"
 #include "pedi/generated/trb.hpp"
 #include "pedi/generated/trbo1d.hpp"
+#include "pedi/nmpc/testing/nmpc_access.hpp"
 
 using namespace pedi;
 using namespace pedi::nmpc_test;
@@ -71,21 +72,21 @@ void checkContactForces(const Nmpc& nmpc, const NmpcSolution& sol, const Contact
   const bool trbo = nmpc.config().model == NmpcModel::Trbo1d;
   for (int k = 0; k < nmpc.horizon(); ++k) {
     double kin[38];
-    const double* p = nmpc.stageModelConst().paramArray(k);
+    const double* p = NmpcTestAccess::stageModel(nmpc).paramArray(k);
     if (trbo)
       generated::trbo1d_contact_kinematics(sol.x[k].data(), p, kin);
     else
       generated::trb_contact_kinematics(sol.x[k].data(), p, kin);
     for (int i = 0; i < 2; ++i) {
       const Eigen::Vector3d lam = sol.u[k].segment<3>(trb::grf(i));
-      if (sch[k].wheel[i] == WheelMode::Swing) {
+      if (sch[k].wheel[i] == ContactMode::Swing) {
         EXPECT_LE(lam.norm(), 1e-8) << "stage " << k << " wheel " << i;
         continue;
       }
       const Eigen::Matrix3d Rc = Eigen::Map<const Eigen::Matrix3d>(kin + 19 * i + 3);
       const Eigen::Vector3d l = Rc.transpose() * lam;
       const double mu0 =
-          sch[k].wheel[i] == WheelMode::Object ? L.mu_wheel_object : L.mu_wheel_ground;
+          sch[k].wheel[i] == ContactMode::Object ? L.mu_wheel_object : L.mu_wheel_ground;
       const double mu = mu0 / std::sqrt(2.0);  // inscribed pyramid (default)
       EXPECT_LE(std::abs(l.x()), mu * l.z() + 1e-6) << "stage " << k << " wheel " << i;
       EXPECT_LE(std::abs(l.y()), mu * l.z() + 1e-6) << "stage " << k << " wheel " << i;
@@ -115,7 +116,7 @@ TEST(NmpcPhysics, StanceForwardAcceleratesAndRollsWithoutSlip) {
   const int vx = trb::kVel + trb::kTorsoPos;
   EXPECT_GT(sol.x.back()[vx], 0.2) << "the torso should accelerate towards 0.5 m/s";
   EXPECT_GT(sol.x.back()[trb::kTorsoPos], 0.02);
-  const double* p = nmpc.stageModelConst().paramArray(0);
+  const double* p = NmpcTestAccess::stageModel(nmpc).paramArray(0);
   for (int k = 0; k <= nmpc.horizon(); ++k) {
     double kin[38];
     generated::trb_contact_kinematics(sol.x[k].data(), p, kin);
@@ -165,12 +166,12 @@ TEST(NmpcPhysics, LateralStepSwingsAboveClearanceAndLands) {
   checkContactForces(nmpc, sol, s.schedule);
   int a = -1, b = -1;
   for (int k = 0; k < nmpc.horizon(); ++k) {
-    if (s.schedule[k].wheel[0] == WheelMode::Swing && a < 0) a = k;
-    if (a >= 0 && b < 0 && s.schedule[k].wheel[0] != WheelMode::Swing) b = k;
+    if (s.schedule[k].wheel[0] == ContactMode::Swing && a < 0) a = k;
+    if (a >= 0 && b < 0 && s.schedule[k].wheel[0] != ContactMode::Swing) b = k;
   }
   ASSERT_GT(a, 0);
   ASSERT_GT(b, a + 6);
-  const double* p = nmpc.stageModelConst().paramArray(0);
+  const double* p = NmpcTestAccess::stageModel(nmpc).paramArray(0);
   const double clearance = c.limits.swing_clearance;
   double max_height = 0.0;
   for (int k = a + 1; k < b - 1; ++k) {
@@ -208,7 +209,7 @@ TEST(NmpcPhysics, TrboPushObeysCoulombAtEveryStage) {
       const StageMode& m = s.schedule[k];
       double lz = 0.0, ly = 0.0;
       for (int i = 0; i < 2; ++i)
-        if (m.wheel[i] == WheelMode::Object) {
+        if (m.wheel[i] == ContactMode::Object) {
           lz += sol.u[k][trb::grf(i) + 2];
           ly += sol.u[k][trb::grf(i) + 1];
         }
@@ -263,7 +264,7 @@ TEST(NmpcDare, ResidualAndStabilisingAtStance) {
     // the nominal input is an equilibrium of the stance
     Eigen::VectorXd xn(nmpc.nx());
     Eigen::MatrixXd A(nmpc.nx(), nmpc.nx()), B(nmpc.nx(), nmpc.nu());
-    nmpc.stageModel().dynamics(0, t.x_nominal, t.u_nominal, xn, A, B, false);
+    NmpcTestAccess::stageModel(nmpc).dynamics(0, t.x_nominal, t.u_nominal, xn, A, B, false);
     EXPECT_LE((xn - t.x_nominal).lpNorm<Eigen::Infinity>(), 1e-9);
   }
 }

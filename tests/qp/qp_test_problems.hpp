@@ -5,7 +5,7 @@
 #include <limits>
 #include <random>
 
-#include "pedi/solvers/dense_qp.hpp"
+#include "pedi/qp/dense_qp.hpp"
 
 namespace pedi::test {
 

@@ -7,8 +7,8 @@
 #include <limits>
 
 #include "common/alloc_counter.hpp"
-#include "pedi/solvers/dense_qp.hpp"
-#include "pedi/solvers/ipopt_qp.hpp"
+#include "pedi/qp/dense_qp.hpp"
+#include "pedi/qp/ipopt_qp.hpp"
 #include "qp/qp_test_problems.hpp"
 
 namespace pedi {

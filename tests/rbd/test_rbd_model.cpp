@@ -1,6 +1,6 @@
 // RobotModel / RobotData on their own: Tron1 structure and limits, finite-difference checks of
 // Jacobians and Jdot*v (wheel centre, rolling contact point), no allocation per tick, clear
-// errors on malformed URDFs, and TrbParams::fromUrdf against TrbParams::tron1().
+// errors on malformed URDFs, and rbd::trbParamsFromUrdf against TrbParams::tron1().
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -453,7 +453,7 @@ TEST(RbdMalformedUrdf, UnknownFrameAndJointNames) {
 // ---- reduced model -----------------------------------------------------------------------------
 
 TEST(RbdTrbParams, Tron1UrdfGivesTron1Params) {
-  const TrbParams a = TrbParams::fromUrdf(tron1());
+  const TrbParams a = trbParamsFromUrdf(tron1());
   const TrbParams b = TrbParams::tron1();
   const double tol = 1e-12;
   EXPECT_NEAR(a.torso_mass_kg, b.torso_mass_kg, tol);
@@ -507,7 +507,7 @@ TEST(RbdTrbParams, FollowsTheUrdf) {
   ASSERT_EQ(replaceAll("xyz=\"-0.077 0.0205 0\"", "xyz=\"-0.077 0.03 0\""), 1);
   ASSERT_EQ(replaceAll("xyz=\"-0.077 -0.0205 0\"", "xyz=\"-0.077 -0.03 0\""), 1);
   const RobotModel m = RobotModel::fromUrdfString(xml);
-  const TrbParams p = TrbParams::fromUrdf(m);
+  const TrbParams p = trbParamsFromUrdf(m);
   const TrbParams t = TrbParams::tron1();
   EXPECT_DOUBLE_EQ(p.wheel_radius_m, 0.15);
   EXPECT_NEAR(p.wheel_mass_kg, t.wheel_mass_kg + 0.92, 1e-12);
@@ -521,10 +521,10 @@ TEST(RbdTrbParams, FollowsTheUrdf) {
 TEST(RbdTrbParams, RadiusOverrideAndMissingLinks) {
   TrbLinkNames names;
   names.wheel_radius_m = 0.2;
-  EXPECT_DOUBLE_EQ(trbParams(tron1(), names).wheel_radius_m, 0.2);
+  EXPECT_DOUBLE_EQ(trbParamsFromUrdf(tron1(), names).wheel_radius_m, 0.2);
   TrbLinkNames bad;
   bad.abad[1] = "abad_X_Link";
-  EXPECT_THROW((void)trbParams(tron1(), bad), std::invalid_argument);
+  EXPECT_THROW((void)trbParamsFromUrdf(tron1(), bad), std::invalid_argument);
 }
 
 // ---- a fixed-joint chain is merged exactly --------------------------------------------------

@@ -18,7 +18,7 @@ namespace {
 
 struct Rig {
   rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
-  TrbParams params = rbd::trbParams(robot);
+  TrbParams params = rbd::trbParamsFromUrdf(robot);
   LocomotionConfig cfg = LocomotionConfig::tron1();
   sim::MujocoSimConfig sim_cfg;
   std::unique_ptr<sim::MujocoSim> sim;

@@ -88,7 +88,7 @@ TEST_F(WbcTest, SatisfiesFullOrderDynamics) {
       if (trial % 4 == 1) ref.wheels[trial % 2].mode = ContactMode::Swing;
       if (trial % 4 == 2) ref.wheels[0].mode = ContactMode::Object;
       const WbcCommand& c = wbc.solve(s, ref);
-      ASSERT_EQ(c.status, WbcStatus::Ok) << toString(c.qp_status);
+      ASSERT_EQ(c.status, WbcStatus::Solved) << toString(c.qp_status);
       EXPECT_FALSE(c.fallback);
       const Eigen::VectorXd r = dynamicsResidual(model(), cfg, s, c);
       EXPECT_LE(r.lpNorm<Eigen::Infinity>(), 1e-8);
@@ -113,8 +113,8 @@ TEST_F(WbcTest, ReducedAndFullQpAgree) {
     if (trial % 3 == 0) ref.wheels[trial % 2].mode = ContactMode::Swing;
     const WbcCommand a = reduced.solve(s, ref);
     const WbcCommand& b = full.solve(s, ref);
-    ASSERT_EQ(a.status, WbcStatus::Ok);
-    ASSERT_EQ(b.status, WbcStatus::Ok);
+    ASSERT_EQ(a.status, WbcStatus::Solved);
+    ASSERT_EQ(b.status, WbcStatus::Solved);
     EXPECT_LE((a.tau - b.tau).lpNorm<Eigen::Infinity>(), 1e-6);
     EXPECT_LE((a.qdd - b.qdd).lpNorm<Eigen::Infinity>(), 1e-6);
     EXPECT_LE((a.force[0] - b.force[0]).lpNorm<Eigen::Infinity>(), 1e-6);
@@ -136,7 +136,7 @@ TEST_F(WbcTest, StandingStillHoldsTheWeight) {
   ref.torso_angular_acceleration.setZero();
   for (auto& w : ref.wheels) w.velocity.setZero();
   const WbcCommand& c = wbc.solve(s, ref);
-  ASSERT_EQ(c.status, WbcStatus::Ok);
+  ASSERT_EQ(c.status, WbcStatus::Solved);
   const double weight = model().totalMass() * 9.81;
   // Base rows of the dynamics: the total contact force equals weight + m * a_com; with all tasks
   // asking for zero acceleration, a_com is small.
@@ -161,7 +161,7 @@ TEST_F(WbcTest, InFlightTheCentreOfMassFallsFreely) {
     WbcReference ref = test::referenceNear(model(), cfg, s, rng, 0.1);
     for (auto& w : ref.wheels) w.mode = ContactMode::Swing;
     const WbcCommand& c = wbc.solve(s, ref);
-    ASSERT_EQ(c.status, WbcStatus::Ok);
+    ASSERT_EQ(c.status, WbcStatus::Solved);
     EXPECT_EQ(c.force[0].norm() + c.force[1].norm(), 0.0);
     rbd::update(model(), data, s.q, s.v);
     Eigen::Vector3d momentum_rate = Eigen::Vector3d::Zero();
@@ -193,7 +193,7 @@ TEST_F(WbcTest, LimitsHoldWhenTheyBind) {
     ref.wheels[0].force = Eigen::Vector3d(300, -200, 50);
     if (trial % 3 == 0) ref.wheels[1].mode = ContactMode::Swing;
     const WbcCommand& c = wbc.solve(s, ref);
-    ASSERT_EQ(c.status, WbcStatus::Ok);
+    ASSERT_EQ(c.status, WbcStatus::Solved);
     EXPECT_LE(dynamicsResidual(model(), cfg, s, c).lpNorm<Eigen::Infinity>(), 1e-8);
     expectLimits(wbc, ref, c, 1e-7);
     for (int j = 0; j < wbc.numJoints(); ++j) {
@@ -215,7 +215,7 @@ TEST_F(WbcTest, CircumscribedPyramidOption) {
   WbcReference ref = test::referenceNear(model(), cfg, s, rng);
   ref.wheels[0].force = Eigen::Vector3d(400, 0, 100);
   const WbcCommand& c = wbc.solve(s, ref);
-  ASSERT_EQ(c.status, WbcStatus::Ok);
+  ASSERT_EQ(c.status, WbcStatus::Solved);
   expectLimits(wbc, ref, c, 1e-7);
   const Eigen::Vector3d fc = wbc.contactFrame(0).transpose() * c.force[0];
   EXPECT_GT(std::abs(fc.x()), cfg.friction_ground / std::sqrt(2.0) * fc.z());  // beyond inscribed
@@ -236,8 +236,8 @@ TEST_F(WbcTest, WarmStartReducesQpIterations) {
     ref.torso_position.x() += 1e-3;
     const WbcCommand& cw = warm.solve(s, ref);
     const WbcCommand& cc = cold.solve(s, ref);
-    ASSERT_EQ(cw.status, WbcStatus::Ok);
-    ASSERT_EQ(cc.status, WbcStatus::Ok);
+    ASSERT_EQ(cw.status, WbcStatus::Solved);
+    ASSERT_EQ(cc.status, WbcStatus::Solved);
     EXPECT_LE((cw.tau - cc.tau).lpNorm<Eigen::Infinity>(), 1e-7);
     if (k > 0) {
       it_warm += cw.qp_iterations;
@@ -253,7 +253,7 @@ TEST_F(WbcTest, BadInputGivesStatusAndDampingFallback) {
   std::mt19937 rng(6);
   const WbcState good = test::randomState(model(), rng);
   const WbcReference good_ref = test::referenceNear(model(), cfg, good, rng);
-  ASSERT_EQ(wbc.solve(good, good_ref).status, WbcStatus::Ok);
+  ASSERT_EQ(wbc.solve(good, good_ref).status, WbcStatus::Solved);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   auto expectFallback = [&](const WbcState& s, const WbcReference& r, const char* what) {
     const WbcCommand& c = wbc.solve(s, r);
@@ -330,7 +330,7 @@ TEST_F(WbcTest, BadInputGivesStatusAndDampingFallback) {
     expectFallback(good, r, "unknown contact mode");
   }
   // It recovers.
-  EXPECT_EQ(wbc.solve(good, good_ref).status, WbcStatus::Ok);
+  EXPECT_EQ(wbc.solve(good, good_ref).status, WbcStatus::Solved);
 }
 
 TEST_F(WbcTest, QpFailureGivesFallback) {
@@ -369,7 +369,7 @@ TEST_F(WbcTest, SolveDoesNotAllocate) {
   int ok = 0;
   for (int rep = 0; rep < 3; ++rep) {
     for (std::size_t i = 0; i < states.size(); ++i)
-      ok += wbc.solve(states[i], refs[i]).status == WbcStatus::Ok;
+      ok += wbc.solve(states[i], refs[i]).status == WbcStatus::Solved;
     wbc.solve(short_state, refs[0]);
     wbc.resetWarmStart();
   }

@@ -70,7 +70,7 @@ TEST(WbcVsMujoco, InverseDynamicsGivesTheSameTorques) {
     WbcReference ref = test::referenceNear(model, cfg, s, rng, 0.05);
     if (trial % 3 == 1) ref.wheels[trial % 2].mode = ContactMode::Swing;
     const WbcCommand& c = wbc.solve(s, ref);
-    ASSERT_EQ(c.status, WbcStatus::Ok);
+    ASSERT_EQ(c.status, WbcStatus::Solved);
 
     for (int i = 0; i < 7; ++i) d->qpos[i] = s.q[i];
     for (int i = 0; i < 6; ++i) {
@@ -163,7 +163,7 @@ StandingRun runStanding(bool use_wbc, int steps) {
     }
     if (use_wbc) {
       const WbcCommand& c = wbc.solve(s, ref);
-      out.not_ok += c.status != WbcStatus::Ok;
+      out.not_ok += c.status != WbcStatus::Solved;
       for (int j = 0; j < model.numJoints(); ++j) d->ctrl[act[j]] = c.tau[j];
     }
     mj_step(m.get(), d.get());

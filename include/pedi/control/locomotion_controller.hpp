@@ -152,7 +152,7 @@ class LocomotionController {
   // (heading-frame y), height of its surface, and its mode (planner side only).
   std::array<double, 2> stance_offset_m_{0.0, 0.0};
   std::array<double, 2> stance_height_m_{0.0, 0.0};
-  std::array<WheelMode, 2> stance_mode_{WheelMode::Ground, WheelMode::Ground};
+  std::array<ContactMode, 2> stance_mode_{ContactMode::Ground, ContactMode::Ground};
   WbcReference wbc_ref_;
   LocomotionStats stats_;
   std::atomic<long> planner_solves_{0}, planner_failures_{0};

@@ -9,10 +9,6 @@
 
 namespace pedi {
 
-namespace rbd {
-class RobotModel;
-}
-
 /// One rigid body of the full-order robot at the stance configuration, in base-link coordinates.
 struct BodyInertial {
   std::string name;
@@ -36,7 +32,8 @@ struct TrbLumpingInput {
 };
 
 /// TRB / TRBO parameters. Every generated function takes them as a runtime array (toArray()),
-/// so another robot works by filling this struct (or TrbParams::fromLumping on its own URDF).
+/// so another robot works by filling this struct (TrbParams::fromLumping, or
+/// rbd::trbParamsFromUrdf in pedi/rbd/trb_from_urdf.hpp for a robot with a URDF).
 struct TrbParams {
   double torso_mass_kg = 0.0;
   Eigen::Matrix3d torso_inertia_B = Eigen::Matrix3d::Identity();  ///< about torso COM, B axes
@@ -69,9 +66,6 @@ struct TrbParams {
   /// Lumping rule: torso bodies merged rigidly (parallel-axis theorem); wheel bodies' masses
   /// placed at the wheel centre; the wheel's spin inertia about the axle kept.
   static TrbParams fromLumping(const TrbLumpingInput& in);
-  /// The same lumping applied to a full-order model (FK at its zero configuration); implemented
-  /// in the rbd layer (src/rbd/), which builds the TrbLumpingInput from the URDF's links.
-  static TrbParams fromUrdf(const rbd::RobotModel& robot);
 
   /// Throws std::invalid_argument naming the offending field (non-positive mass, non-physical
   /// inertia, non-unit normal, non-finite values).

@@ -6,14 +6,9 @@
 #include <cstdint>
 #include <vector>
 
-namespace pedi {
+#include "pedi/model/contact_mode.hpp"
 
-/// What wheel i does during stage k (the interval [t_k, t_k+1]).
-enum class WheelMode : std::uint8_t {
-  Ground,  ///< rolling on the ground: vdot_c = 0, friction pyramid with mu_wheel_ground
-  Object,  ///< rolling on the object's top: vdot_c = a_o (TRBO) / 0 (TRB), mu_wheel_object
-  Swing    ///< in the air: lambda = 0, contact point above the clearance
-};
+namespace pedi {
 
 /// Object-ground contact during stage k (TRBO-1D only; ignored by the TRB NMPC).
 enum class ObjectMode : std::uint8_t {
@@ -21,8 +16,13 @@ enum class ObjectMode : std::uint8_t {
   Slip    ///< d sdot_o(t_k+1) >= 0 and f_o = -d mu_o N
 };
 
+/// The modes of stage k (the interval [t_k, t_k+1]). Per wheel (ContactMode): Ground rolls with
+/// vdot_c = 0 and mu_wheel_ground; Object rolls on the object's top with vdot_c = a_o (TRBO; 0 in
+/// the TRB model) and mu_wheel_object; Swing has lambda = 0 and the contact point above the
+/// clearance.
 struct StageMode {
-  std::array<WheelMode, 2> wheel{WheelMode::Ground, WheelMode::Ground};  ///< [0] left, [1] right
+  std::array<ContactMode, 2> wheel{ContactMode::Ground,
+                                   ContactMode::Ground};  ///< [0] left, [1] right
   ObjectMode object = ObjectMode::Stick;
   int slide_direction = 1;  ///< d: +1 or -1 (along the slide axis e_o); used when slipping
 };

@@ -3,7 +3,7 @@
 //
 //   pedi::Nmpc nmpc(pedi::TrbParams::tron1(), cfg);          // allocates everything here
 //   pedi::NmpcReference ref = nmpc.makeReference();           // N+1 states, N inputs
-//   nmpc.fillVelocityReference(x0, 0.5, 0.0, ref);            // or the planner's trajectory
+//   if (!nmpc.fillVelocityReference(x0, 0.5, 0.0, ref)) ...;  // or the planner's trajectory
 //   const pedi::NmpcSolution& sol = nmpc.solve(x0, ref, schedule);
 //   if (sol.ok()) apply(sol.u0); else apply(sol.u0 /* fallback */);
 //
@@ -23,19 +23,22 @@
 
 namespace pedi {
 
+struct NmpcTestAccess;
+
 enum class NmpcStatus {
   Solved,            ///< converged
   MaxIterations,     ///< iteration limit: the best iterate, or the fallback if it is infeasible
   TimeLimit,         ///< time limit: the best iterate, or the fallback if it is infeasible
   RtiStep,           ///< feedback(): one real-time iteration taken
   Infeasible,        ///< the solver found the schedule/problem locally infeasible -> fallback
-  SolverFailed,      ///< numerical failure -> fallback
+  NumericalFailure,  ///< the solver failed numerically (or its iterate is not finite) -> fallback
   InvalidState,      ///< x0 has the wrong size or NaN/Inf -> fallback
   InvalidReference,  ///< reference sizes or NaN/Inf -> fallback
   InvalidSchedule,   ///< wrong size, bad slide direction, slip without an object wheel,
                      ///< both wheels in swing, or object modes on the TRB model -> fallback
   NotPrepared        ///< feedback() without a successful prepare(), or RTI on Ipopt -> fallback
 };
+/// The enumerator's name ("Solved", "MaxIterations", ...).
 const char* toString(NmpcStatus s);
 
 /// Per-stage references x_des (N+1 states) and u_des (N inputs).
@@ -121,23 +124,21 @@ class Nmpc {
 
   /// A reference of the right sizes (allocates), filled with the stance.
   NmpcReference makeReference() const;
-  /// Fills `ref` (right sizes, no allocation) with a constant body-frame forward speed and yaw
-  /// rate starting at x0's pose: torso and wheels translate/rotate rigidly, wheel spin rates
-  /// roll without slip, height/roll/pitch from the stance, u_des = the stance input.
-  /// In TRBO the object reference holds x0's object position at rest.
-  void fillVelocityReference(const Eigen::Ref<const Eigen::VectorXd>& x0, double forward_speed,
-                             double yaw_rate, NmpcReference& ref) const;
+  /// Fills `ref` (no allocation) with a constant body-frame forward speed [m/s] and yaw rate
+  /// [rad/s] starting at x0's pose: torso and wheels translate/rotate rigidly, wheel spin rates
+  /// roll without slip, height/roll/pitch from the stance, u_des = the stance input. In TRBO the
+  /// object reference holds x0's object position at rest. Returns false, leaving `ref`
+  /// untouched, when x0 is not nx() finite values, the speeds are not finite, or `ref` does not
+  /// have the sizes of makeReference().
+  [[nodiscard]] bool fillVelocityReference(const Eigen::Ref<const Eigen::VectorXd>& x0,
+                                           double forward_speed_mps, double yaw_rate_radps,
+                                           NmpcReference& ref) const;
 
   /// Checks a schedule without solving (NmpcStatus::Solved when fine).
   NmpcStatus checkSchedule(const ContactSchedule& schedule, const char** why = nullptr) const;
 
-  // Access for tests and benchmarks.
-  ocp::OcpProblem& problem() { return *problem_; }
-  ocp::OcpSolver& solver() { return *solver_; }
-  NmpcStageModel& stageModel() { return *model_; }
-  const NmpcStageModel& stageModelConst() const { return *model_; }
-
  private:
+  friend struct NmpcTestAccess;  // tests and benchmarks: pedi/nmpc/testing/nmpc_access.hpp
   bool checkReference(const NmpcReference& ref) const;
   void loadProblem(const NmpcReference& ref, const ContactSchedule& schedule);
   void applyWarmStart();

@@ -3,6 +3,7 @@
 // Weights are in the paper's notation: the stage cost is ||x - x_des||^2_Q + ||u - u_des||^2_R
 // with Q = diag(state weights), R = diag(input weights) (the OCP layer's 1/2 is compensated).
 #include <Eigen/Core>
+#include <string>
 
 #include "pedi/solvers/ipopt_ocp_solver.hpp"
 #include "pedi/solvers/ocp_solver.hpp"
@@ -73,7 +74,13 @@ struct NmpcConfig {
   ocp::RiccatiIpmOptions riccati;  ///< its max_iterations/tol/time limit are overwritten
   ocp::IpoptOcpOptions ipopt;      ///< same
 
-  /// Throws std::invalid_argument naming the offending field.
+  /// Starts from the defaults above and overrides the keys present (at the top level or under a
+  /// `nmpc:` section; nested sections `weights`, `limits`, `riccati`, `ipopt`), then validates.
+  /// Unknown keys, wrong types, unknown enum names or wrong vector lengths throw
+  /// std::invalid_argument naming the key ("weights.Q_diag"). Keys: docs/nmpc.md.
+  static NmpcConfig fromYamlString(const std::string& yaml);
+  static NmpcConfig fromYamlFile(const std::string& path);
+  /// Throws std::invalid_argument naming the offending key ("limits.mu_wheel_ground").
   void validate() const;
 };
 

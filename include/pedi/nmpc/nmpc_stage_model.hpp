@@ -86,7 +86,7 @@ class NmpcStageModel final : public ocp::StageModel {
   void buildRows(int k);
   /// Wheel contact kinematics (and their x-Jacobian when `jac`) into kin_ / kin_x_.
   void evalContactKinematics(const double* x, const double* p, bool jac);
-  double mu(WheelMode m) const;
+  double mu(ContactMode m) const;
   void rowSparsity(const RowSpec& r, Eigen::Ref<ocp::BoolMatrix> Px, Eigen::Ref<ocp::BoolMatrix> Pu,
                    int row, bool has_u) const;
 

@@ -1,6 +1,7 @@
 #pragma once
 // Reduced-order (TRB) parameters from a full-order model: which URDF links form the torso and
-// which are lumped into each wheel. TrbParams::fromUrdf(robot) uses the Tron1 defaults below.
+// which are lumped into each wheel (the rule of TrbParams::fromLumping, evaluated on the URDF's
+// links at the zero configuration). The defaults below are Tron1's.
 
 #include <array>
 #include <string>
@@ -34,7 +35,8 @@ struct TrbLinkNames {
 /// std::invalid_argument naming a missing link, a link without inertial, or a wheel without
 /// a cylinder collision shape when the radius is not given.
 TrbLumpingInput trbLumpingInput(const RobotModel& robot, const TrbLinkNames& names = {});
-/// TrbParams::fromLumping(trbLumpingInput(robot, names)).
-TrbParams trbParams(const RobotModel& robot, const TrbLinkNames& names = {});
+/// The TRB parameters of a full-order robot: TrbParams::fromLumping(trbLumpingInput(robot,
+/// names)). For the project's Tron1 URDF this reproduces TrbParams::tron1().
+TrbParams trbParamsFromUrdf(const RobotModel& robot, const TrbLinkNames& names = {});
 
 }  // namespace pedi::rbd

@@ -25,7 +25,8 @@
 #include <cstdint>
 #include <memory>
 
-#include "pedi/solvers/dense_qp.hpp"
+#include "pedi/model/contact_mode.hpp"
+#include "pedi/qp/dense_qp.hpp"
 #include "pedi/wbc/wbc_config.hpp"
 
 namespace pedi {
@@ -34,22 +35,19 @@ namespace rbd {
 class RobotModel;
 }
 
-enum class ContactMode : std::uint8_t {
-  Ground,  ///< rolling on the ground
-  Object,  ///< rolling on an object (friction_object; the surface may move)
-  Swing,   ///< in the air: lambda = 0
-};
-
 enum class WbcStatus : std::uint8_t {
-  Ok,            ///< QP solved; tau, lambda, qdd are the QP solution
+  Solved,        ///< QP solved; tau, lambda, qdd are the QP solution
   InvalidInput,  ///< wrong sizes or non-finite state/reference: fallback command
   QpFailed,      ///< the QP reported qp_status != Solved: fallback command
 };
 
+/// The enumerator's name ("Solved", "InvalidInput", "QpFailed").
 const char* toString(WbcStatus status);
 
 /// Reference for one wheel (world frame W).
 struct WbcWheelReference {
+  /// Ground / Object: a stance wheel (friction_ground / friction_object; an object's surface may
+  /// move); Swing: lambda = 0.
   ContactMode mode = ContactMode::Ground;
   Eigen::Vector3d position = Eigen::Vector3d::Zero();      ///< wheel centre
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();      ///< wheel centre

@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "pedi/solvers/dense_qp.hpp"
+#include "pedi/qp/dense_qp.hpp"
 
 namespace pedi {
 

@@ -129,7 +129,6 @@ class DenseQpSolver {
   std::vector<int> warm_;        // active inequality sides of the last Solved result
   int num_warm_ = 0;
   int q_ = 0;
-  double r_norm_ = 1.0;
 };
 
 }  // namespace pedi

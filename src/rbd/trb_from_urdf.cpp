@@ -7,9 +7,7 @@
 #include "pedi/rbd/robot_model.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 
-namespace pedi {
-
-namespace rbd {
+namespace pedi::rbd {
 
 namespace {
 
@@ -28,7 +26,7 @@ struct ZeroPose {
   BodyInertial body(const std::string& link) const {
     const LinkInfo& info = robot.link(link);
     if (!info.has_inertial)
-      throw std::invalid_argument("TrbParams::fromUrdf: link '" + link + "' has no <inertial>");
+      throw std::invalid_argument("trbParamsFromUrdf: link '" + link + "' has no <inertial>");
     const Placement X = linkInBase(link);
     BodyInertial b;
     b.name = link;
@@ -54,7 +52,7 @@ TrbLumpingInput trbLumpingInput(const RobotModel& robot, const TrbLinkNames& nam
   // Spin inertia of the (left) wheel link about its joint axis through the joint origin.
   const LinkInfo& wl = robot.link(names.wheel[0]);
   if (wl.parent_joint.empty())
-    throw std::invalid_argument("TrbParams::fromUrdf: wheel link '" + wl.name + "' has no joint");
+    throw std::invalid_argument("trbParamsFromUrdf: wheel link '" + wl.name + "' has no joint");
   const Joint& j = robot.joints()[robot.jointId(wl.parent_joint)];
   const Eigen::Vector3d& a = j.axis;  // in the wheel link frame (= its joint frame)
   const Inertial& w = robot.link(names.wheel[0]).inertial;
@@ -72,18 +70,14 @@ TrbLumpingInput trbLumpingInput(const RobotModel& robot, const TrbLinkNames& nam
       }
     }
     if (!(in.wheel_radius_m > 0.0))
-      throw std::invalid_argument("TrbParams::fromUrdf: wheel link '" + wl.name +
+      throw std::invalid_argument("trbParamsFromUrdf: wheel link '" + wl.name +
                                   "' has no cylinder <collision>; pass the wheel radius");
   }
   return in;
 }
 
-TrbParams trbParams(const RobotModel& robot, const TrbLinkNames& names) {
+TrbParams trbParamsFromUrdf(const RobotModel& robot, const TrbLinkNames& names) {
   return TrbParams::fromLumping(trbLumpingInput(robot, names));
 }
 
-}  // namespace rbd
-
-TrbParams TrbParams::fromUrdf(const rbd::RobotModel& robot) { return rbd::trbParams(robot); }
-
-}  // namespace pedi
+}  // namespace pedi::rbd

@@ -1,4 +1,4 @@
-#include "pedi/solvers/dense_qp.hpp"
+#include "pedi/qp/dense_qp.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "pedi/solvers/ipopt_qp.hpp"
+#include "pedi/qp/ipopt_qp.hpp"
 
 #include <IpIpoptApplication.hpp>
 #include <IpSolveStatistics.hpp>
