@@ -114,12 +114,14 @@ install(TARGETS pedipulation EXPORT pedipulationTargets
   INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(DIRECTORY include/pedi DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
   PATTERN "sim" EXCLUDE)
-install(DIRECTORY models/ DESTINATION ${CMAKE_INSTALL_DATADIR}/pedipulation/models)
+set(PEDI_INSTALL_MODELSDIR ${CMAKE_INSTALL_DATADIR}/pedipulation/models)
+install(DIRECTORY models/ DESTINATION ${PEDI_INSTALL_MODELSDIR} PATTERN "__pycache__" EXCLUDE)
 install(EXPORT pedipulationTargets NAMESPACE pedipulation::
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pedipulation)
 configure_package_config_file(cmake/pedipulationConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/pedipulationConfig.cmake
-  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pedipulation)
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/pedipulation
+  PATH_VARS PEDI_INSTALL_MODELSDIR)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/pedipulationConfigVersion.cmake
   COMPATIBILITY SameMinorVersion)
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/pedipulationConfig.cmake

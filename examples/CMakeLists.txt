@@ -3,6 +3,7 @@ function(pedi_add_example name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pedipulation::pedipulation ${ARG_LIBS})
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/examples)  # common/
   target_compile_definitions(${name} PRIVATE PEDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endfunction()
 

@@ -17,6 +17,7 @@
 #include <fstream>
 #include <string>
 
+#include "common/plot_csv.hpp"
 #include "pedi/model/trb_model.hpp"
 
 namespace {
@@ -184,14 +185,9 @@ int run(int argc, char** argv) {
   std::printf("  energy - work of internal wrenches: max error %.3e J (O(dt) integrator error)\n",
               max_dE);
   std::printf("CSV log: %s/trb_rollout.csv\n", out_dir.c_str());
-  const std::string plot = std::string(PEDI_SOURCE_DIR) + "/examples/plot_csv.py";
-  const std::string cmd = "/usr/bin/python3 " + plot + " " + out_dir + "/trb_rollout.csv " +
-                          out_dir + "/trb_rollout.png torso_z,pitch,wheel0_rate,wheel1_rate," +
-                          "linear_momentum_error,angular_momentum_error,energy_error 2>/dev/null";
-  if (std::system(cmd.c_str()) == 0)
-    std::printf("plot: %s/trb_rollout.png\n", out_dir.c_str());
-  else
-    std::printf("plot skipped (needs /usr/bin/python3 with python3-matplotlib)\n");
+  examples::plotCsv(out_dir + "/trb_rollout.csv", out_dir + "/trb_rollout.png",
+                    "torso_z,pitch,wheel0_rate,wheel1_rate,linear_momentum_error,"
+                    "angular_momentum_error,energy_error");
   return max_stance_acc < 1e-9 && max_dP < 1e-8 ? 0 : 1;
 }
 

@@ -1,0 +1,1 @@
+pedi_add_example(nmpc_plan SOURCES main.cpp)
