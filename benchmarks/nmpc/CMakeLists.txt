@@ -1,3 +1,3 @@
-# NMPC timings (issue 4, item 6). Run pinned, e.g.
+# NMPC timings. Run pinned, e.g.
 #   taskset -c 1 ./bench_nmpc --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 pedi_add_benchmark(bench_nmpc SOURCES bench_nmpc.cpp)

@@ -1,9 +1,9 @@
-// NMPC timings on the issue's instances (issue 4, item 6): the Riccati IPM's cold and warm full
-// solves and its real-time iteration (prepare + feedback), Ipopt warm on the same instances in
-// the same run, and a horizon sweep. Run pinned:
+// NMPC timings on the four instances of tests/nmpc/nmpc_instances.hpp: the Riccati IPM's cold and
+// warm full solves and its real-time iteration (prepare + feedback), Ipopt warm on the same
+// instances in the same run, and a horizon sweep. Run pinned:
 //   taskset -c 0,1 ./bench_nmpc   (the _2t and paired rows need both cores)
-// After the Google Benchmark table a summary prints the medians, the Ipopt ratios and the issue's
-// targets (met / MISSED) next to the paper's NMPC rate.
+// After the Google Benchmark table a summary prints the medians, the Ipopt ratios and the speed
+// targets of docs/benchmarks.md (met / MISSED) next to the paper's NMPC rate.
 //
 // Warm protocol (a perfect-model closed loop with a push): from the instance's cold solution
 // (untimed), 8 MPC steps are timed, each with x0 = x_1 of the previous plan plus +0.01 m/s of
@@ -322,7 +322,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
                 faster1[1], runs[1]);
   }
 
-  // The issue's targets (N = 25, two threads, median call) and the paper's rate, next to this
+  // The speed targets (N = 25, two threads, median call) and the paper's rate, next to this
   // run's figures. On a VM whose speed drifts the absolute rows move with the machine; the
   // paired ratio does not.
   void targets(const std::map<std::string, double>& p50) {
@@ -332,7 +332,7 @@ class SummaryReporter : public benchmark::ConsoleReporter {
     };
     // (0: not run, e.g. under a --benchmark_filter)
     auto verdict = [](double v, bool ok) { return v <= 0.0 ? "-" : ok ? "met" : "MISSED"; };
-    std::printf("\nTargets (issue 4; two threads, median call) and the paper's NMPC rate\n");
+    std::printf("\nTargets (two threads, median call) and the paper's NMPC rate\n");
     std::printf("%-16s %13s %13s %17s %22s\n", "instance", "warm<=2ms", "rti<=0.5ms", "paired>=25x",
                 "rate (paper 175 Hz)");
     for (Instance i : kAllInstances) {

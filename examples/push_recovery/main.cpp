@@ -16,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "common/plot_csv.hpp"
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 #include "pedi/sim/closed_loop.hpp"
@@ -113,9 +114,8 @@ int main(int argc, char** argv) {
     if (largest[d] > 0.0) {
       const std::string csv = out_dir + "/push_" + dirs[d].name + ".csv";
       runTrial(robot, params, largest[d] * dirs[d].axis, duration, csv);
-      pedi::sim::runPlotScript(
-          std::string(PEDI_SOURCE_DIR) + "/examples/plot_csv.py",
-          csv + " " + out_dir + "/push_" + dirs[d].name + ".png x,y,z,roll,pitch,v_fwd,v_lat");
+      pedi::examples::plotCsv(csv, out_dir + "/push_" + dirs[d].name + ".png",
+                              "x,y,z,roll,pitch,v_fwd,v_lat");
     }
   }
   std::printf("\nlargest impulse survived: forward %.1f N s, lateral %.1f N s\n", largest[0],

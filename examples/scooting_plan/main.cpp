@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "common/plot_csv.hpp"
 #include "pedi/model/trb_index.hpp"
 #include "pedi/planner/cycle_timing.hpp"
 #include "pedi/planner/scooting_planner.hpp"
@@ -119,12 +120,9 @@ int main(int argc, char** argv) {
       "total over %d cycles: %.4f m (paper, hardware: 0.228 m over 8 cycles, %.4f m per "
       "cycle)\n",
       cycles, total, 0.228 / 8.0);
-  const std::string cmd = "python3 \"" + std::string(PEDI_SOURCE_DIR) +
-                          "/examples/scooting_plan/plot_scooting_plan.py\" \"" + csv + "\" \"" +
-                          out_dir + "/scooting_plan.png\"";
-  if (std::system(cmd.c_str()) == 0)
+  if (pedi::examples::runPlotScript(
+          std::string(PEDI_SOURCE_DIR) + "/examples/scooting_plan/plot_scooting_plan.py",
+          "\"" + csv + "\" \"" + out_dir + "/scooting_plan.png\""))
     std::printf("plot: %s/scooting_plan.png\n", out_dir.c_str());
-  else
-    std::printf("plot skipped (python3-matplotlib missing?)\n");
   return 0;
 }

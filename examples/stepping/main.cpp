@@ -13,6 +13,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/plot_csv.hpp"
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 #include "pedi/sim/closed_loop.hpp"
@@ -148,9 +149,8 @@ int main(int argc, char** argv) {
                   res[ph].landed ? "yes" : "NO");
     all_ok = all_ok && !fell && res[0].landed && res[1].landed;
     log.flush();
-    pedi::sim::runPlotScript(std::string(PEDI_SOURCE_DIR) + "/examples/plot_csv.py",
-                             log.path() + " " + out_dir + "/stepping_" + part.name +
-                                 ".png swing_z,stance_z,track,base_z,roll,swing_load");
+    pedi::examples::plotCsv(log.path(), out_dir + "/stepping_" + part.name + ".png",
+                            "swing_z,stance_z,track,base_z,roll,swing_load");
   }
   std::printf("result: %s\n", all_ok ? "all steps landed, stayed up" : "FAILED");
   return all_ok ? 0 : 1;

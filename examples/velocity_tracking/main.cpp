@@ -19,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/plot_csv.hpp"
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 #include "pedi/sim/closed_loop.hpp"
@@ -250,7 +251,7 @@ int main(int argc, char** argv) {
   char args[512];
   std::snprintf(args, sizeof(args), "%s %s %.4f %.4f %.4f %.4f", log.path().c_str(),
                 out_dir.c_str(), cone1.x(), cone1.y(), cone2.x(), cone2.y());
-  if (pedi::sim::runPlotScript(
+  if (pedi::examples::runPlotScript(
           std::string(PEDI_SOURCE_DIR) + "/examples/velocity_tracking/plot_velocity_tracking.py",
           args))
     std::printf("plots: %s/velocity_tracking.png, %s/path.png\n", out_dir.c_str(), out_dir.c_str());

@@ -15,6 +15,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/plot_csv.hpp"
 #include "pedi/rbd/algorithms.hpp"
 #include "pedi/rbd/robot_model.hpp"
 #include "pedi/sim/closed_loop.hpp"
@@ -99,9 +100,8 @@ int main(int argc, char** argv) {
     std::printf("  the robot stayed up for the whole %.1f s\n", seconds);
   std::printf("  torso drift before the fall: %.3f m\n", s.q[0] - X.p.x());
   log.flush();
-  pedi::sim::runPlotScript(
-      std::string(PEDI_SOURCE_DIR) + "/examples/plot_csv.py",
-      log.path() + " " + out_dir + "/wbc_standing.png torso_x,torso_z,pitch,v_fwd,tau_max");
+  pedi::examples::plotCsv(log.path(), out_dir + "/wbc_standing.png",
+                          "torso_x,torso_z,pitch,v_fwd,tau_max");
   std::printf("CSV log: %s\n", log.path().c_str());
   return 0;
 }

@@ -7,10 +7,7 @@ cmake_minimum_required(VERSION 3.16)
 
 # Files owned by work in progress elsewhere that still hold such references; their hits are
 # reported but do not fail the test. Empty this list when that work has been merged.
-set(PENDING_ELSEWHERE
-  benchmarks/nmpc/CMakeLists.txt
-  benchmarks/nmpc/bench_nmpc.cpp
-  docs/ocp_solver.md)
+set(PENDING_ELSEWHERE)
 
 find_program(GIT git)
 if(NOT GIT)
