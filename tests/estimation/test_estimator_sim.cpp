@@ -17,6 +17,7 @@
 #include "pedi/estimation/state_estimator.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 #include "pedi/sim/closed_loop.hpp"
+#include "sim/closed_loop_rig.hpp"
 
 namespace pedi {
 namespace {
@@ -34,28 +35,15 @@ struct Errors {
   long used[2] = {0, 0}, rejected[2] = {0, 0};  ///< steps a wheel in contact passed / failed
 };
 
-struct Rig {
-  rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
-  TrbParams params = rbd::trbParamsFromUrdf(robot);
-  LocomotionConfig cfg = LocomotionConfig::tron1();
-  sim::MujocoSimConfig sim_cfg;
-  std::unique_ptr<sim::MujocoSim> sim;
-  std::unique_ptr<LocomotionController> ctrl;
-  std::unique_ptr<sim::ClosedLoopRunner> loop;
+/// The shared closed-loop rig (controller on the true state) with the estimator beside it.
+struct Rig : test::ClosedLoopRig {
   std::unique_ptr<StateEstimator> est;
   EstimatorInput in;
-  Eigen::VectorXd q, v;
 
   explicit Rig(bool noise) {
     if (noise) sim_cfg.noise = sim::SensorNoise::tron1();
-    sim = std::make_unique<sim::MujocoSim>(sim::sceneFile("scene_flat.xml"), robot, sim_cfg);
-    sim->reset(sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
-    ctrl = std::make_unique<LocomotionController>(robot, params, cfg);
-    loop = std::make_unique<sim::ClosedLoopRunner>(*sim, *ctrl);
+    start();
     est = std::make_unique<StateEstimator>(robot);
-    q.resize(robot.nq());
-    v.resize(robot.nv());
-    sim->trueState(q, v);
     est->reset(q.head<3>(), v.head<3>());
     in.joint_q.resize(robot.numJoints());
     in.joint_dq.resize(robot.numJoints());
@@ -257,18 +245,16 @@ TEST(EstimatorSim, SlippingWheelIsRejectedAndTheVelocityStaysBounded) {
 }
 
 TEST(EstimatorSim, ClosedLoopOnTheEstimateDrives) {
-  const rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
-  const LocomotionConfig cfg = LocomotionConfig::tron1();
-  sim::MujocoSimConfig sim_cfg;
-  sim_cfg.noise = sim::SensorNoise::tron1();
-  sim::MujocoSim sim(sim::sceneFile("scene_flat.xml"), robot, sim_cfg);
-  sim.reset(sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
-  LocomotionController ctrl(robot, rbd::trbParamsFromUrdf(robot), cfg);
-  sim::ClosedLoopConfig loop_cfg;
-  loop_cfg.use_estimator = true;
-  sim::ClosedLoopRunner loop(sim, ctrl, loop_cfg);
+  test::ClosedLoopRig r;
+  r.sim_cfg.noise = sim::SensorNoise::tron1();
+  r.loop_cfg.use_estimator = true;
+  r.start();
+  sim::MujocoSim& sim = *r.sim;
+  LocomotionController& ctrl = *r.ctrl;
+  sim::ClosedLoopRunner& loop = *r.loop;
   ASSERT_NE(loop.estimator(), nullptr);
-  Eigen::VectorXd q(robot.nq()), v(robot.nv());
+  Eigen::VectorXd& q = r.q;
+  Eigen::VectorXd& v = r.v;
   double se_v = 0.0, se_w = 0.0, min_z = 1.0;
   long n = 0;
   loop.run(10.0, [&] {

@@ -12,39 +12,12 @@
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 #include "pedi/sim/closed_loop.hpp"
+#include "sim/closed_loop_rig.hpp"
 
 namespace pedi {
 namespace {
 
-struct Rig {
-  rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
-  TrbParams params = rbd::trbParamsFromUrdf(robot);
-  LocomotionConfig cfg = LocomotionConfig::tron1();
-  sim::MujocoSimConfig sim_cfg;
-  std::unique_ptr<sim::MujocoSim> sim;
-  std::unique_ptr<LocomotionController> ctrl;
-  std::unique_ptr<sim::ClosedLoopRunner> loop;
-  Eigen::VectorXd q, v;
-
-  void start(const std::string& scene = "scene_flat.xml", const Eigen::VectorXd& v0 = {}) {
-    sim = std::make_unique<sim::MujocoSim>(sim::sceneFile(scene), robot, sim_cfg);
-    const Eigen::VectorXd q0 =
-        sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m);
-    sim->reset(q0, v0.size() ? v0 : Eigen::VectorXd::Zero(robot.nv()));
-    ctrl = std::make_unique<LocomotionController>(robot, params, cfg);
-    loop = std::make_unique<sim::ClosedLoopRunner>(*sim, *ctrl);
-    q.resize(robot.nq());
-    v.resize(robot.nv());
-  }
-  /// Runs for `seconds`; `each` is called after every physics step with the true state.
-  void run(double seconds, const std::function<void(double)>& each) {
-    loop->run(seconds, [&] {
-      sim->trueState(q, v);
-      each(sim->time());
-    });
-  }
-  double weight() const { return params.totalMass() * params.gravity_mps2; }
-};
+using Rig = test::ClosedLoopRig;
 
 double tilt(const Eigen::VectorXd& q) {
   return Eigen::AngleAxisd(Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized()).angle();
