@@ -142,16 +142,4 @@ void CsvLog::row(const std::vector<double>& values) {
 
 void CsvLog::flush() { std::fflush(f_); }
 
-bool runPlotScript(const std::string& script, const std::string& args) {
-  const char* py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
-  const std::string check = std::string(py) + " -c 'import matplotlib' >/dev/null 2>&1";
-  if (std::system(check.c_str()) != 0) {
-    std::fprintf(stderr,
-                 "plot skipped: %s has no matplotlib (apt-get install python3-matplotlib)\n", py);
-    return false;
-  }
-  const std::string cmd = std::string(py) + " " + script + " " + args;
-  return std::system(cmd.c_str()) == 0;
-}
-
 }  // namespace pedi::sim

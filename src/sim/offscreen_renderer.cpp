@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
 #include <mutex>
@@ -376,6 +377,23 @@ bool writePpm(const std::string& path, const RgbImage& image) {
   return std::fclose(f) == 0 && ok;
 }
 
+namespace {
+/// Runs `python3 script args` with Debian's /usr/bin/python3 when present (the interpreter with
+/// python3-matplotlib and numpy); false, with a message, when matplotlib is missing.
+bool runPythonScript(const std::string& script, const std::string& args) {
+  const char* py = std::filesystem::exists("/usr/bin/python3") ? "/usr/bin/python3" : "python3";
+  const std::string check = std::string(py) + " -c 'import matplotlib' >/dev/null 2>&1";
+  if (std::system(check.c_str()) != 0) {
+    std::fprintf(stderr, "png skipped: %s has no matplotlib (apt-get install python3-matplotlib)\n",
+                 py);
+    return false;
+  }
+  const std::string cmd = std::string(py) + " " + script + " " + args;
+  return std::system(cmd.c_str()) == 0;
+}
+
+}  // namespace
+
 bool writePng(const std::string& path, const RgbImage& image) {
   const std::string ppm = path + ".ppm";
   if (!writePpm(ppm, image)) {
@@ -383,7 +401,7 @@ bool writePng(const std::string& path, const RgbImage& image) {
     return false;
   }
   const std::string script = std::string(PEDI_SIM_SCRIPTS_DIR) + "/ppm_to_png.py";
-  if (!runPlotScript(script, "'" + ppm + "' '" + path + "'")) {
+  if (!runPythonScript(script, "'" + ppm + "' '" + path + "'")) {
     std::fprintf(stderr, "writePng: %s not converted, the frames are in %s\n", path.c_str(),
                  ppm.c_str());
     return false;

@@ -109,8 +109,4 @@ class CsvLog {
   std::FILE* f_ = nullptr;
 };
 
-/// Runs `python3 script args` (Debian's /usr/bin/python3 when present) to draw a plot; returns
-/// false, with a message on stderr, when Python or matplotlib is missing.
-bool runPlotScript(const std::string& script, const std::string& args);
-
 }  // namespace pedi::sim

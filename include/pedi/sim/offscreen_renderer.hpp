@@ -90,7 +90,7 @@ RgbImage tileImages(const std::vector<RgbImage>& frames, int columns = 0, int ga
 bool writePpm(const std::string& path, const RgbImage& image);
 
 /// Writes a PNG file: the image goes to `path` with ".ppm" appended and Python (numpy and
-/// matplotlib, see runPlotScript) converts it. False, with a message on stderr, when Python or
+/// matplotlib) converts it. False, with a message on stderr, when Python or
 /// matplotlib is missing; the PPM file stays either way.
 bool writePng(const std::string& path, const RgbImage& image);
 
