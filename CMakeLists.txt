@@ -8,6 +8,7 @@ option(PEDI_BUILD_BENCHMARKS "Build the Google Benchmark binaries" ON)
 option(PEDI_NATIVE "Compile with -march=native (benchmarks print whether it was on)" OFF)
 option(PEDI_WARNINGS_AS_ERRORS "Treat -Wall -Wextra warnings as errors (CI turns this on)" OFF)
 option(PEDI_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(PEDI_WITH_LIMXSDK "Build the Tron1 SDK binding (pedipulation::tron1_sdk) when limxsdk-lowlevel is found" ON)
 # PEDI_BUILD_SIM (the MuJoCo harness) is defined below, once MuJoCo has been looked for.
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
@@ -51,9 +52,11 @@ endif()
 option(PEDI_BUILD_SIM "Build the MuJoCo simulation harness (pedipulation::sim)" ${_pedi_sim_default})
 
 # ---- the library ---------------------------------------------------------------------------
-# Every .cpp under src/ except the MuJoCo harness (src/sim) is part of pedipulation.
+# Every .cpp under src/ except the MuJoCo harness (src/sim) and the Tron1 SDK binding
+# (src/hw/tron1/sdk) is part of pedipulation.
 file(GLOB_RECURSE PEDI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER PEDI_SOURCES EXCLUDE REGEX "/src/sim/")
+list(FILTER PEDI_SOURCES EXCLUDE REGEX "/src/hw/tron1/sdk/")
 add_library(pedipulation SHARED ${PEDI_SOURCES})
 add_library(pedipulation::pedipulation ALIAS pedipulation)
 set_target_properties(pedipulation PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
@@ -100,6 +103,9 @@ if(PEDI_BUILD_SIM)
     endif()
   endif()
 endif()
+
+# ---- Tron1 SDK binding (docs/hardware.md) ---------------------------------------------------
+include(PediLimxSdk)
 
 # ---- code generation -----------------------------------------------------------------------
 include(PediCodegen)

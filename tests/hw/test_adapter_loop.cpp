@@ -1,0 +1,117 @@
+// MuJoCo plays Tron1 through the adapter's SDK-shaped messages, as the robot would through the
+// SDK: sense() -> RobotState + ImuData (SDK order, float, ns stamps) -> toEstimatorInput ->
+// StateEstimator -> LocomotionController -> toRobotCmd -> SafetyGuard -> RobotCmd -> the drive
+// law of the simulator (setCommand). Control at 1 kHz, the NMPC at its 100 Hz, physics at 4 kHz.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "pedi/control/locomotion_controller.hpp"
+#include "pedi/estimation/state_estimator.hpp"
+#include "pedi/hw/tron1/conversions.hpp"
+#include "pedi/hw/tron1/safety_guard.hpp"
+#include "pedi/rbd/trb_from_urdf.hpp"
+#include "pedi/sim/mujoco_sim.hpp"
+
+namespace pedi::hw::tron1 {
+namespace {
+
+/// The SDK-shaped messages of what the simulated robot senses now.
+void senseAsSdk(sim::MujocoSim& sim, const JointMap& map, std::uint64_t epoch_ns,
+                RobotState& state, ImuData& imu) {
+  const sim::SensorReading& r = sim.sense();
+  const auto stamp = epoch_ns + static_cast<std::uint64_t>(std::llround(r.time_s * 1e9));
+  state.stamp = imu.stamp = stamp;
+  map.toSdk(r.q, state.q);
+  map.toSdk(r.dq, state.dq);
+  map.toSdk(r.tau, state.tau);
+  for (int k = 0; k < 4; ++k) imu.quat[k] = static_cast<float>(r.imu.quat_wxyz[k]);
+  for (int k = 0; k < 3; ++k) {
+    imu.gyro[k] = static_cast<float>(r.imu.gyro_radps[k]);
+    imu.acc[k] = static_cast<float>(r.imu.acc_mps2[k]);
+  }
+}
+
+/// A RobotCmd as the simulator's drive law takes it (joints() order).
+void commandToSim(const JointMap& map, const RobotCmd& cmd, sim::JointCommand& jc) {
+  map.toModel(cmd.tau, jc.tau_ff);
+  map.toModel(cmd.q, jc.q_des);
+  map.toModel(cmd.dq, jc.dq_des);
+  for (int i = 0; i < kNumMotors; ++i) {
+    jc.kp[map.modelIndex(i)] = cmd.Kp[i];
+    jc.kd[map.modelIndex(i)] = cmd.Kd[i];
+  }
+}
+
+TEST(Tron1AdapterLoop, MujocoRobotStandsTwoSecondsThroughTheSdkMessages) {
+  const rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
+  const LocomotionConfig cfg = LocomotionConfig::tron1();
+  sim::MujocoSim sim(sim::sceneFile("scene_flat.xml"), robot);
+  sim.reset(sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m));
+  LocomotionController ctrl(robot, rbd::trbParamsFromUrdf(robot), cfg);
+  StateEstimator est(robot);
+  const JointMap map(robot);
+  SafetyConfig safety;
+  safety.soft_start_s = 0.0;  // the controller holds the robot from its first tick here
+  SafetyGuard guard(robot, map, safety);
+
+  Eigen::VectorXd q(robot.nq()), v(robot.nv());
+  sim.trueState(q, v);
+  est.reset(q.head<3>(), v.head<3>());
+  const Eigen::Vector3d p0 = q.head<3>();
+  WbcState state{q, v};
+
+  const std::uint64_t epoch = 1'700'000'000'000'000'000ull;  // a wall-clock-like origin
+  RobotState rs;
+  ImuData imu;
+  RobotCmd cmd;
+  EstimatorInput in;
+  sim::JointCommand jc = sim::JointCommand::zero(robot.numJoints());
+  double min_z = 1e9, max_xy = 0.0;
+  long damping_ticks = 0, limited_ticks = 0, estimator_rejects = 0;
+  const int ticks = 2000, physics_per_tick = 4, ticks_per_nmpc = 10;
+  for (int k = 0; k < ticks; ++k) {
+    senseAsSdk(sim, map, epoch, rs, imu);
+    toEstimatorInput(map, rs, imu, epoch, in);
+    for (int i = 0; i < 2; ++i) in.modes[i] = ctrl.wbcReference().wheels[i].mode;
+    const EstimatorOutput& out = est.update(in);
+    if (out.status == EstimatorStatus::Ok) {
+      state.q = out.state.q;
+      state.v = out.state.v;
+    } else {
+      ++estimator_rejects;
+    }
+    const double t = in.time_s;
+    if (k % ticks_per_nmpc == 0) {
+      ctrl.solveNmpc(t, state);
+      ctrl.activatePlan();
+    }
+    const WbcCommand& c = ctrl.computeTorques(t, state);
+    ASSERT_TRUE(toRobotCmd(map, c.tau, rs.stamp, cmd));
+    const SafetyStatus s = guard.apply(rs, imu, cmd);
+    damping_ticks += (s == SafetyStatus::Damping);
+    limited_ticks += (s == SafetyStatus::Limited);
+    commandToSim(map, cmd, jc);
+    sim.setCommand(jc);
+    for (int p = 0; p < physics_per_tick; ++p) sim.step();
+    sim.trueState(q, v);
+    min_z = std::min(min_z, q[2]);
+    max_xy = std::max(max_xy, (q.head<2>() - p0.head<2>()).norm());
+  }
+  std::printf("adapter loop: %.1f s, min base height %.3f m, max x-y excursion %.4f m, limited "
+              "ticks %ld, NMPC failures %ld, WBC failures %ld\n",
+              sim.time(), min_z, max_xy, limited_ticks, ctrl.stats().nmpc_failures,
+              ctrl.stats().wbc_failures);
+  EXPECT_NEAR(sim.time(), 2.0, 1e-6);
+  EXPECT_GT(min_z, 0.8) << "sagged or fell";
+  EXPECT_LT(max_xy, 0.05);
+  EXPECT_EQ(damping_ticks, 0) << toString(guard.tripCause());
+  EXPECT_FALSE(guard.damping());
+  EXPECT_EQ(estimator_rejects, 0);
+  EXPECT_EQ(ctrl.stats().wbc_failures, 0);
+}
+
+}  // namespace
+}  // namespace pedi::hw::tron1
