@@ -19,8 +19,8 @@ namespace pedi::hw::tron1 {
 namespace {
 
 /// The SDK-shaped messages of what the simulated robot senses now.
-void senseAsSdk(sim::MujocoSim& sim, const JointMap& map, std::uint64_t epoch_ns,
-                RobotState& state, ImuData& imu) {
+void senseAsSdk(sim::MujocoSim& sim, const JointMap& map, std::uint64_t epoch_ns, RobotState& state,
+                ImuData& imu) {
   const sim::SensorReading& r = sim.sense();
   const auto stamp = epoch_ns + static_cast<std::uint64_t>(std::llround(r.time_s * 1e9));
   state.stamp = imu.stamp = stamp;
@@ -100,10 +100,11 @@ TEST(Tron1AdapterLoop, MujocoRobotStandsTwoSecondsThroughTheSdkMessages) {
     min_z = std::min(min_z, q[2]);
     max_xy = std::max(max_xy, (q.head<2>() - p0.head<2>()).norm());
   }
-  std::printf("adapter loop: %.1f s, min base height %.3f m, max x-y excursion %.4f m, limited "
-              "ticks %ld, NMPC failures %ld, WBC failures %ld\n",
-              sim.time(), min_z, max_xy, limited_ticks, ctrl.stats().nmpc_failures,
-              ctrl.stats().wbc_failures);
+  std::printf(
+      "adapter loop: %.1f s, min base height %.3f m, max x-y excursion %.4f m, limited "
+      "ticks %ld, NMPC failures %ld, WBC failures %ld\n",
+      sim.time(), min_z, max_xy, limited_ticks, ctrl.stats().nmpc_failures,
+      ctrl.stats().wbc_failures);
   EXPECT_NEAR(sim.time(), 2.0, 1e-6);
   EXPECT_GT(min_z, 0.8) << "sagged or fell";
   EXPECT_LT(max_xy, 0.05);

@@ -11,8 +11,8 @@
 namespace pedi::hw::tron1 {
 namespace {
 
-const std::vector<std::string> kPolicyOrder = {"abad_L_Joint", "abad_R_Joint",  "hip_L_Joint",
-                                               "hip_R_Joint",  "knee_L_Joint",  "knee_R_Joint",
+const std::vector<std::string> kPolicyOrder = {"abad_L_Joint",  "abad_R_Joint", "hip_L_Joint",
+                                               "hip_R_Joint",   "knee_L_Joint", "knee_R_Joint",
                                                "wheel_L_Joint", "wheel_R_Joint"};
 
 Eigen::VectorXd ramp(double a) {

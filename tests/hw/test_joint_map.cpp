@@ -40,8 +40,8 @@ TEST(Tron1JointMap, ProjectUrdfAxesAreTheUpstreamOnes) {
 
 TEST(Tron1JointMap, PermutedModelRoundTrips) {
   // The IsaacLab policy order (docs/tron1.md sec. 6.1) as a model order, with two signs flipped.
-  const std::vector<std::string> names = {"abad_L_Joint", "abad_R_Joint", "hip_L_Joint",
-                                          "hip_R_Joint",  "knee_L_Joint", "knee_R_Joint",
+  const std::vector<std::string> names = {"abad_L_Joint",  "abad_R_Joint", "hip_L_Joint",
+                                          "hip_R_Joint",   "knee_L_Joint", "knee_R_Joint",
                                           "wheel_L_Joint", "wheel_R_Joint"};
   const JointMap map(names, {1, 1, -1, 1, 1, -1, 1, 1});
   EXPECT_FALSE(map.isIdentity());

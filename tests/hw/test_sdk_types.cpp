@@ -12,7 +12,7 @@ namespace pedi::hw::tron1 {
 namespace {
 
 template <class T>
-constexpr bool plainMessage = std::is_standard_layout_v<T> && std::is_trivially_copyable_v<T>;
+constexpr bool plainMessage = std::is_standard_layout_v<T>&& std::is_trivially_copyable_v<T>;
 static_assert(plainMessage<ImuData> && plainMessage<RobotState> && plainMessage<RobotCmd>);
 
 // ImuData {uint64 stamp; float acc[3]; float gyro[3]; float quat[4]}: no vectors in the SDK's

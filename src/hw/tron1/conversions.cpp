@@ -15,10 +15,22 @@ bool toRobotCmd(const JointMap& map, const JointTargets& t, std::uint64_t stamp_
   cmd.stamp = stamp_ns;
   cmd.mode.fill(static_cast<std::uint8_t>(MotorMode::TorquePositionHybrid));
   map.toSdk(t.tau_ff, cmd.tau);
-  if (t.q_des.size()) map.toSdk(t.q_des, cmd.q); else cmd.q.fill(0.0f);
-  if (t.dq_des.size()) map.toSdk(t.dq_des, cmd.dq); else cmd.dq.fill(0.0f);
-  if (t.kp.size()) map.toSdkUnsigned(t.kp, cmd.Kp); else cmd.Kp.fill(0.0f);
-  if (t.kd.size()) map.toSdkUnsigned(t.kd, cmd.Kd); else cmd.Kd.fill(0.0f);
+  if (t.q_des.size())
+    map.toSdk(t.q_des, cmd.q);
+  else
+    cmd.q.fill(0.0f);
+  if (t.dq_des.size())
+    map.toSdk(t.dq_des, cmd.dq);
+  else
+    cmd.dq.fill(0.0f);
+  if (t.kp.size())
+    map.toSdkUnsigned(t.kp, cmd.Kp);
+  else
+    cmd.Kp.fill(0.0f);
+  if (t.kd.size())
+    map.toSdkUnsigned(t.kd, cmd.Kd);
+  else
+    cmd.Kd.fill(0.0f);
   return true;
 }
 

@@ -18,15 +18,16 @@ std::vector<std::string> jointNames(const rbd::RobotModel& robot) {
 JointMap::JointMap(const rbd::RobotModel& robot, const std::array<int, kNumMotors>& signs)
     : JointMap(jointNames(robot), signs) {}
 
-JointMap::JointMap(const std::vector<std::string>& names, const std::array<int, kNumMotors>& signs) {
+JointMap::JointMap(const std::vector<std::string>& names,
+                   const std::array<int, kNumMotors>& signs) {
   if (static_cast<int>(names.size()) != kNumMotors)
     throw std::invalid_argument("hw::tron1::JointMap: the model has " +
                                 std::to_string(names.size()) + " actuated joints, Tron1 " +
                                 std::to_string(kNumMotors));
   for (int i = 0; i < kNumMotors; ++i) {
     if (signs[i] != 1 && signs[i] != -1)
-      throw std::invalid_argument("hw::tron1::JointMap: sign of motor " + std::to_string(i) +
-                                  " (" + kMotorNames[i] + ") must be +1 or -1");
+      throw std::invalid_argument("hw::tron1::JointMap: sign of motor " + std::to_string(i) + " (" +
+                                  kMotorNames[i] + ") must be +1 or -1");
     int found = -1;
     for (int j = 0; j < kNumMotors; ++j)
       if (names[j] == kMotorNames[i]) found = j;

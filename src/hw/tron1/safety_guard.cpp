@@ -22,16 +22,26 @@ bool finite(const float (&a)[N]) {
 
 const char* toString(SafetyCause cause) {
   switch (cause) {
-    case SafetyCause::None: return "None";
-    case SafetyCause::StaleState: return "StaleState";
-    case SafetyCause::NonFiniteState: return "NonFiniteState";
-    case SafetyCause::OutOfRangeState: return "OutOfRangeState";
-    case SafetyCause::NonFiniteCommand: return "NonFiniteCommand";
-    case SafetyCause::TorqueClamp: return "TorqueClamp";
-    case SafetyCause::VelocityGuard: return "VelocityGuard";
-    case SafetyCause::JointLimitGuard: return "JointLimitGuard";
-    case SafetyCause::GainClamp: return "GainClamp";
-    case SafetyCause::Count: break;
+    case SafetyCause::None:
+      return "None";
+    case SafetyCause::StaleState:
+      return "StaleState";
+    case SafetyCause::NonFiniteState:
+      return "NonFiniteState";
+    case SafetyCause::OutOfRangeState:
+      return "OutOfRangeState";
+    case SafetyCause::NonFiniteCommand:
+      return "NonFiniteCommand";
+    case SafetyCause::TorqueClamp:
+      return "TorqueClamp";
+    case SafetyCause::VelocityGuard:
+      return "VelocityGuard";
+    case SafetyCause::JointLimitGuard:
+      return "JointLimitGuard";
+    case SafetyCause::GainClamp:
+      return "GainClamp";
+    case SafetyCause::Count:
+      break;
   }
   return "?";
 }
@@ -89,8 +99,8 @@ SafetyCause SafetyGuard::checkState(const RobotState& s, const ImuData& imu) noe
       ++stale_imu_;
     }
   }
-  if (!finite(s.q) || !finite(s.dq) || !finite(s.tau) || !finite(imu.quat) ||
-      !finite(imu.gyro) || !finite(imu.acc))
+  if (!finite(s.q) || !finite(s.dq) || !finite(s.tau) || !finite(imu.quat) || !finite(imu.gyro) ||
+      !finite(imu.acc))
     return SafetyCause::NonFiniteState;
   if (stale_state_ > cfg_.max_stale_cycles ||
       (cfg_.check_imu_stamp && stale_imu_ > cfg_.max_stale_cycles))

@@ -24,8 +24,8 @@ class JointMap {
  public:
   /// By name from the robot's joints(). Throws std::invalid_argument when a motor's joint
   /// (kMotorNames) is missing, or the robot has other than kNumMotors actuated joints.
-  explicit JointMap(const rbd::RobotModel& robot, const std::array<int, kNumMotors>& signs = {
-                                                      1, 1, 1, 1, 1, 1, 1, 1});
+  explicit JointMap(const rbd::RobotModel& robot,
+                    const std::array<int, kNumMotors>& signs = {1, 1, 1, 1, 1, 1, 1, 1});
   /// Same from the names of the model's joints, in joints() order; signs must be +1 or -1
   /// (std::invalid_argument otherwise).
   explicit JointMap(const std::vector<std::string>& model_joint_names,

@@ -41,7 +41,7 @@ enum class SafetyCause : std::uint8_t {
   NonFiniteCommand,  ///< NaN / inf in the command
   // edit the command, no latch
   TorqueClamp,
-  VelocityGuard,  ///< dq target clamped, or torque cut above the velocity limit
+  VelocityGuard,    ///< dq target clamped, or torque cut above the velocity limit
   JointLimitGuard,  ///< q target clamped, or torque cut / spring in the guard zone
   GainClamp,
   Count,

@@ -33,9 +33,9 @@ using MotorArray = std::array<float, kNumMotors>;
 
 /// limxsdk::ImuData: {stamp, acc[3], gyro[3], quat[4]}.
 struct ImuData {
-  std::uint64_t stamp = 0;  ///< [ns]
-  float acc[3] = {0.0f, 0.0f, 0.0f};   ///< specific force, IMU frame [m/s^2]
-  float gyro[3] = {0.0f, 0.0f, 0.0f};  ///< angular velocity, IMU frame [rad/s]
+  std::uint64_t stamp = 0;                   ///< [ns]
+  float acc[3] = {0.0f, 0.0f, 0.0f};         ///< specific force, IMU frame [m/s^2]
+  float gyro[3] = {0.0f, 0.0f, 0.0f};        ///< angular velocity, IMU frame [rad/s]
   float quat[4] = {1.0f, 0.0f, 0.0f, 0.0f};  ///< W <- IMU, (w, x, y, z)
 };
 
@@ -50,13 +50,13 @@ struct RobotState {
 /// limxsdk::RobotCmd: {stamp, mode, q, dq, tau, Kp, Kd, motor_names}, SDK motor order. The
 /// drive applies tau = Kp (q - q_m) + Kd (dq - dq_m) + tau, clamped to the motor range.
 struct RobotCmd {
-  std::uint64_t stamp = 0;  ///< [ns]
+  std::uint64_t stamp = 0;                      ///< [ns]
   std::array<std::uint8_t, kNumMotors> mode{};  ///< MotorMode values
-  MotorArray q{};    ///< desired angle [rad]
-  MotorArray dq{};   ///< desired velocity [rad/s]
-  MotorArray tau{};  ///< feed-forward torque [N m]
-  MotorArray Kp{};   ///< [N m/rad]
-  MotorArray Kd{};   ///< [N m s/rad]
+  MotorArray q{};                               ///< desired angle [rad]
+  MotorArray dq{};                              ///< desired velocity [rad/s]
+  MotorArray tau{};                             ///< feed-forward torque [N m]
+  MotorArray Kp{};                              ///< [N m/rad]
+  MotorArray Kd{};                              ///< [N m s/rad]
 };
 
 }  // namespace pedi::hw::tron1
