@@ -219,7 +219,7 @@ const WbcCommand& LocomotionController::computeTorques(double t, const WbcState&
   const TrbPlan& p = plans_->front();
   if (p.valid) {
     if (p.remaining(t) < 0.0) ++stats_.plan_expired_ticks;
-    wbcReferenceFromPlan(p, t, params_, wbc_ref_);
+    wbcReferenceFromPlan(p, t, wbc_ref_);
   } else {
     ++stats_.no_plan_ticks;
     holdPose(state);

@@ -29,9 +29,7 @@ void TrbPlan::assign(double t0, double dt, const NmpcSolution& sol, const Contac
   valid = true;
 }
 
-void wbcReferenceFromPlan(const TrbPlan& plan, double t, const TrbParams& params,
-                          WbcReference& ref) {
-  (void)params;
+void wbcReferenceFromPlan(const TrbPlan& plan, double t, WbcReference& ref) {
   const int N = plan.horizon();
   const int nq = static_cast<int>(plan.x[0].size()) / 2;
   const double s = (t - plan.t0_s) / plan.dt_s;

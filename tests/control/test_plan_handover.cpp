@@ -37,10 +37,9 @@ TrbPlan randomPlan(int N, std::mt19937& rng) {
 TEST(PlanHandover, StageTimesGiveThePlansStates) {
   std::mt19937 rng(1);
   const TrbPlan p = randomPlan(10, rng);
-  const TrbParams params = TrbParams::tron1();
   WbcReference r;
   for (int k = 0; k < 10; ++k) {
-    wbcReferenceFromPlan(p, p.t0_s + k * p.dt_s, params, r);
+    wbcReferenceFromPlan(p, p.t0_s + k * p.dt_s, r);
     const Eigen::VectorXd& x = p.x[k];
     const int v = trb::kVel;
     EXPECT_LT((r.torso_position + p.torso_point_offset_W - x.segment<3>(trb::kTorsoPos)).norm(),
@@ -70,8 +69,8 @@ TEST(PlanHandover, BetweenStagesTheVelocityFollowsTheStageAcceleration) {
   const TrbPlan p = randomPlan(5, rng);
   WbcReference r0, r1;
   const double t = p.t0_s + 2.3 * p.dt_s, h = 1e-4 * p.dt_s;
-  wbcReferenceFromPlan(p, t - h, TrbParams::tron1(), r0);
-  wbcReferenceFromPlan(p, t + h, TrbParams::tron1(), r1);
+  wbcReferenceFromPlan(p, t - h, r0);
+  wbcReferenceFromPlan(p, t + h, r1);
   EXPECT_LT(((r1.torso_velocity - r0.torso_velocity) / (2 * h) - r0.torso_acceleration).norm(),
             1e-6);
   EXPECT_LT(((r1.wheels[0].velocity - r0.wheels[0].velocity) / (2 * h) - r0.wheels[0].acceleration)
@@ -83,13 +82,13 @@ TEST(PlanHandover, PastTheEndHoldsTheLastStateAtRestAndBeforeTheStartTheFirst) {
   std::mt19937 rng(3);
   const TrbPlan p = randomPlan(6, rng);
   WbcReference r;
-  wbcReferenceFromPlan(p, p.t0_s + 10.0, TrbParams::tron1(), r);
+  wbcReferenceFromPlan(p, p.t0_s + 10.0, r);
   EXPECT_LT((r.torso_position + p.torso_point_offset_W - p.x[6].segment<3>(trb::kTorsoPos)).norm(),
             1e-12);
   EXPECT_EQ(r.torso_acceleration.norm(), 0.0);
   EXPECT_EQ(r.wheels[0].acceleration.norm(), 0.0);
   EXPECT_DOUBLE_EQ(p.remaining(p.t0_s + 10.0), 6 * p.dt_s - 10.0);
-  wbcReferenceFromPlan(p, p.t0_s - 1.0, TrbParams::tron1(), r);
+  wbcReferenceFromPlan(p, p.t0_s - 1.0, r);
   EXPECT_LT((r.torso_position + p.torso_point_offset_W - p.x[0].segment<3>(trb::kTorsoPos)).norm(),
             1e-12);
 }

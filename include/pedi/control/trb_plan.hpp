@@ -5,7 +5,6 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "pedi/model/trb_params.hpp"
 #include "pedi/nmpc/contact_schedule.hpp"
 #include "pedi/nmpc/nmpc.hpp"
 #include "pedi/wbc/wbc.hpp"
@@ -35,7 +34,6 @@ struct TrbPlan {
 /// Evaluates the plan at time t (clamped to the plan's span) into the WBC reference: torso pose,
 /// twist and feed-forward accelerations, wheel centres, contact forces and modes. The wheel
 /// contact heights are left as they are in `ref`. No allocation.
-void wbcReferenceFromPlan(const TrbPlan& plan, double t, const TrbParams& params,
-                          WbcReference& ref);
+void wbcReferenceFromPlan(const TrbPlan& plan, double t, WbcReference& ref);
 
 }  // namespace pedi
