@@ -91,8 +91,7 @@ void ClosedLoopRunner::step() {
   }
   if (t >= next_wbc_ - half) {
     const auto t0 = Clock::now();
-    last_cmd_ = &ctrl_.computeTorques(t, state_);
-    joint_cmd_.tau_ff = last_cmd_->tau;
+    joint_cmd_.tau_ff = ctrl_.computeTorques(t, state_).tau;
     sim_.setCommand(joint_cmd_);
     timing_.wbc_s += since(t0);
     next_wbc_ = t_start_ + static_cast<double>(++wbc_ticks_) / cfg_.wbc_rate_hz;

@@ -67,7 +67,8 @@ class ClosedLoopRunner {
   const WbcState& state() const { return state_; }
   /// The estimator (use_estimator), else nullptr.
   const StateEstimator* estimator() const { return estimator_.get(); }
-  const WbcCommand& lastWbcCommand() const { return *last_cmd_; }
+  /// The WBC's latest command (its default, the damping fallback, before the first tick).
+  const WbcCommand& lastWbcCommand() const { return ctrl_.wbc().command(); }
   const ClosedLoopTiming& timing() const { return timing_; }
   MujocoSim& sim() { return sim_; }
   LocomotionController& controller() { return ctrl_; }
@@ -80,7 +81,6 @@ class ClosedLoopRunner {
   std::unique_ptr<StateEstimator> estimator_;
   EstimatorInput est_in_;
   JointCommand joint_cmd_;
-  const WbcCommand* last_cmd_ = nullptr;
   double next_state_ = 0.0, next_wbc_ = 0.0, next_nmpc_ = 0.0;
   double activate_at_ = -1.0;  ///< when the pending NMPC plan reaches the WBC (< 0: none)
   long state_ticks_ = 0, wbc_ticks_ = 0, nmpc_ticks_ = 0;
