@@ -72,7 +72,8 @@ target_include_directories(pedipulation PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 # Public headers need Eigen only; every other dependency stays behind the shared library.
 target_link_libraries(pedipulation
   PUBLIC Eigen3::Eigen
-  PRIVATE PkgConfig::IPOPT NLopt::nlopt urdfdom::urdfdom_model yaml-cpp Threads::Threads)
+  PRIVATE PkgConfig::IPOPT NLopt::nlopt urdfdom::urdfdom_model tinyxml2::tinyxml2 yaml-cpp
+          Threads::Threads)
 # Generated straight-line code: no errno from sqrt (its inputs are positive by construction).
 file(GLOB PEDI_GENERATED_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/generated/*.cpp)
 set_source_files_properties(${PEDI_GENERATED_SOURCES} PROPERTIES COMPILE_OPTIONS "-fno-math-errno")

@@ -6,6 +6,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt) # coinor-libipopt-dev
 find_package(NLopt REQUIRED CONFIG)                    # libnlopt-cxx-dev (planner cycle timing)
 find_package(urdfdom REQUIRED CONFIG)                  # liburdfdom-dev
+find_package(tinyxml2 REQUIRED CONFIG)                 # libtinyxml2-dev (URDF checks before urdfdom)
 find_package(yaml-cpp REQUIRED CONFIG)                 # libyaml-cpp-dev
 find_package(Threads REQUIRED)                         # the solvers' helper thread
 if(NOT TARGET NLopt::nlopt AND TARGET NLopt::nlopt_cxx)

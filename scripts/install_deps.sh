@@ -4,6 +4,7 @@
 set -euo pipefail
 PKGS=(build-essential clang cmake pkg-config ccache git                # toolchains (clang: CI)
       libeigen3-dev coinor-libipopt-dev liburdfdom-dev libyaml-cpp-dev  # the library
+      libtinyxml2-dev                                                   # URDF checks
       libnlopt-cxx-dev                                                  # the planner
       libopenblas0-serial                                               # Ipopt's fast BLAS
       libgtest-dev libgmock-dev libbenchmark-dev                        # tests, benchmarks

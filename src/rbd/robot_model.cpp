@@ -1,37 +1,21 @@
 // RobotModel construction from URDF (urdfdom), RobotData sizing, configuration integration.
 #include "pedi/rbd/robot_model.hpp"
 
-#include <console_bridge/console.h>
-
-#include <urdf_parser/urdf_parser.h>
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <functional>
 #include <map>
 #include <sstream>
 #include <stdexcept>
 
+#include "pedi/rbd/urdf_limits.hpp"
+#include "rbd/urdf_document_checks.hpp"
+#include "rbd/urdfdom_parse.hpp"
+
 namespace pedi::rbd {
 
 namespace {
-
-// Collects urdfdom's console_bridge error messages so that a failed parse can say why.
-class CaptureOutput : public console_bridge::OutputHandler {
- public:
-  void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override {
-    if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) {
-      if (!text_.empty()) text_ += "; ";
-      text_ += text;
-    }
-  }
-  const std::string& text() const { return text_; }
-
- private:
-  std::string text_;
-};
 
 Placement fromUrdfPose(const urdf::Pose& pose) {
   Placement P;
@@ -94,27 +78,29 @@ std::string inertiaProblem(const Eigen::Matrix3d& I, bool strict) {
 class UrdfBuilder {
  public:
   RobotModel build(const std::string& xml) {
-    CaptureOutput capture;
-    console_bridge::useOutputHandler(&capture);
-    urdf::ModelInterfaceSharedPtr urdf;
-    std::string exception_text;
-    try {
-      urdf = urdf::parseURDF(xml);
-    } catch (const std::exception& e) {
-      exception_text = e.what();
-    }
-    console_bridge::restorePreviousOutputHandler();
-    if (!urdf) {
-      std::string why = capture.text();
-      if (!exception_text.empty()) why += (why.empty() ? "" : "; ") + exception_text;
-      if (why.empty()) why = "urdfdom rejected the document";
-      throw std::invalid_argument("URDF: parse failed: " + why);
-    }
-    const urdf::LinkConstSharedPtr root = urdf->getRoot();
+    detail::checkUrdfDocument(xml);
+    const detail::UrdfdomParse parsed = detail::parseWithUrdfdom(xml);
+    // urdfdom logs some errors (an unreadable <inertial>, say) and goes on with zeros: any
+    // error it logs refuses the document.
+    if (!parsed.model || !parsed.errors.empty())
+      throw std::invalid_argument(
+          "URDF: parse failed: " +
+          (parsed.errors.empty() ? std::string("urdfdom rejected the document") : parsed.errors));
+    const urdf::ModelInterface& urdf = *parsed.model;
+    const urdf::LinkConstSharedPtr root = urdf.getRoot();
     if (!root) throw std::invalid_argument("URDF: no root link");
+    if (root->name == "world") {
+      const std::string by = root->child_joints.empty()
+                                 ? std::string()
+                                 : " (by joint '" + root->child_joints.front()->name + "')";
+      throw std::invalid_argument(
+          "URDF: the root link is 'world', so the robot is attached to the world" + by +
+          "; RobotModel is floating-base only: remove the 'world' link and its joint (the model "
+          "adds the free flyer itself)");
+    }
     // urdfdom accepts a link that is the child of two joints (a kinematic loop); refuse it.
     std::map<std::string, std::string> parent_joint_of;
-    for (const auto& [jname, joint] : urdf->joints_) {
+    for (const auto& [jname, joint] : urdf.joints_) {
       auto [it, inserted] = parent_joint_of.emplace(joint->child_link_name, jname);
       if (!inserted)
         throw std::invalid_argument("URDF: link '" + joint->child_link_name +
@@ -123,7 +109,7 @@ class UrdfBuilder {
     }
 
     RobotModel model;
-    model.name_ = urdf->getName();
+    model.name_ = urdf.getName();
     Body rootBody;
     rootBody.name = root->name;
     rootBody.joint_name = "root_joint";
@@ -135,10 +121,10 @@ class UrdfBuilder {
     rootBody.nv = 6;
     model.bodies_.push_back(rootBody);
     accumulators_.assign(1, InertialAccumulator{});
-    visit(model, *root, 0, Placement{}, /*moving=*/true, "");
-    if (model.links_.size() != urdf->links_.size()) {
+    buildTree(model, *root);
+    if (model.links_.size() != urdf.links_.size()) {
       std::string missing;
-      for (const auto& entry : urdf->links_) {
+      for (const auto& entry : urdf.links_) {
         // C++17 lambdas cannot capture structured bindings (clang rejects it): name the key.
         const std::string& lname = entry.first;
         const bool seen = std::any_of(model.links_.begin(), model.links_.end(),
@@ -194,10 +180,31 @@ class UrdfBuilder {
  private:
   std::vector<InertialAccumulator> accumulators_;
 
-  // Adds `link` to body `body` at placement X (link frame in body frame). `moving`: the link is
-  // the body's own link (moved by a joint, or the root), not a fixed-joint child.
-  void visit(RobotModel& model, const urdf::Link& link, int body, const Placement& X, bool moving,
-             const std::string& parent_joint) {
+  // A joint still to be added: its parent link sits on `body` at placement X_parent.
+  struct PendingJoint {
+    const urdf::Joint* joint;
+    const urdf::Link* parent_link;
+    int body;
+    Placement X_parent;
+  };
+
+  // Depth-first from the root with an explicit stack (a recursion would overflow on long
+  // chains), children in joint-name order: deterministic, and for Tron1 the SDK joint order.
+  void buildTree(RobotModel& model, const urdf::Link& root) {
+    std::vector<PendingJoint> stack;
+    addLink(model, root, 0, Placement{}, true, "", stack);
+    while (!stack.empty()) {
+      const PendingJoint pending = stack.back();
+      stack.pop_back();
+      addJoint(model, pending, stack);
+    }
+  }
+
+  // Adds `link` to body `body` at placement X (link frame in body frame) and queues its child
+  // joints. `moving`: the link is the body's own link (moved by a joint, or the root), not a
+  // fixed-joint child.
+  void addLink(RobotModel& model, const urdf::Link& link, int body, const Placement& X, bool moving,
+               const std::string& parent_joint, std::vector<PendingJoint>& stack) {
     LinkInfo info;
     info.name = link.name;
     info.parent_joint = parent_joint;
@@ -217,12 +224,12 @@ class UrdfBuilder {
       const Placement O = fromUrdfPose(in.origin);
       Eigen::Matrix3d I;
       I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
-      if (!std::isfinite(in.mass) || in.mass < 0.0)
-        throw std::invalid_argument("URDF: <inertial> of " + who + " has invalid mass " +
+      if (!std::isfinite(in.mass) || in.mass < 0.0 || in.mass > urdf_limits::kMaxMass_kg)
+        throw std::invalid_argument("URDF: <inertial><mass> of " + who + " has invalid value " +
                                     fmt(in.mass));
       if (moving && parent_joint.size() && in.mass <= 0.0)
         throw std::invalid_argument("URDF: " + who +
-                                    " is moved by a joint but has zero mass in its <inertial>");
+                                    " is moved by a joint but its <inertial><mass> value is 0");
       if (!O.p.allFinite() || !O.R.allFinite())
         throw std::invalid_argument("URDF: <inertial><origin> of " + who + " is not finite");
       const std::string why = inertiaProblem(I, moving && !parent_joint.empty());
@@ -263,89 +270,100 @@ class UrdfBuilder {
         default:
           shape.kind = CollisionShape::Kind::kMesh;
       }
+      if (!shape.size.allFinite() || !shape.origin.p.allFinite() || !shape.origin.R.allFinite())
+        throw std::invalid_argument("URDF: <collision> of " + who + " is not finite");
       info.collisions.push_back(shape);
     }
     model.links_.push_back(info);
 
-    // Children in joint-name order (deterministic; for Tron1 it gives the SDK joint order).
-    std::vector<urdf::JointSharedPtr> children = link.child_joints;
+    std::vector<const urdf::Joint*> children;
+    children.reserve(link.child_joints.size());
+    for (const auto& jp : link.child_joints) children.push_back(jp.get());
+    // Pushed in reverse name order, so that they are popped in name order.
     std::sort(children.begin(), children.end(),
-              [](const urdf::JointSharedPtr& a, const urdf::JointSharedPtr& b) {
-                return a->name < b->name;
-              });
-    for (const auto& jp : children) {
-      const urdf::Joint& uj = *jp;
-      const std::string jwho = "joint '" + uj.name + "'";
-      const urdf::Link* child = nullptr;
-      for (const auto& cl : link.child_links)
-        if (cl && cl->name == uj.child_link_name) child = cl.get();
-      if (!child)
-        throw std::invalid_argument("URDF: " + jwho + " names unknown child link '" +
-                                    uj.child_link_name + "'");
-      const Placement Xj = X * fromUrdfPose(uj.parent_to_joint_origin_transform);
-      if (!Xj.p.allFinite() || !Xj.R.allFinite())
-        throw std::invalid_argument("URDF: <origin> of " + jwho + " is not finite");
-      if (uj.mimic)
-        throw std::invalid_argument("URDF: " + jwho + " uses <mimic>, which is not supported");
-      if (uj.type == urdf::Joint::FIXED) {
-        visit(model, *child, body, Xj, false, uj.name);
-        continue;
-      }
-      Body nb;
-      nb.name = child->name;
-      nb.joint_name = uj.name;
-      nb.parent = body;
-      nb.placement = Xj;
-      switch (uj.type) {
-        case urdf::Joint::REVOLUTE:
-          nb.type = JointType::kRevolute;
-          break;
-        case urdf::Joint::CONTINUOUS:
-          nb.type = JointType::kContinuous;
-          break;
-        case urdf::Joint::PRISMATIC:
-          nb.type = JointType::kPrismatic;
-          break;
-        case urdf::Joint::FLOATING:
-          throw std::invalid_argument("URDF: " + jwho +
-                                      " has type 'floating'; only the root may float (the "
-                                      "model adds the free flyer itself)");
-        case urdf::Joint::PLANAR:
-          throw std::invalid_argument("URDF: " + jwho + " has unsupported type 'planar'");
-        default:
-          throw std::invalid_argument("URDF: " + jwho + " has an unknown joint type");
-      }
-      const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
-      if (!axis.allFinite() || axis.norm() < 1e-12)
-        throw std::invalid_argument("URDF: <axis> of " + jwho + " is zero or not finite");
-      nb.axis = axis.normalized();
-      Joint j;
-      j.name = uj.name;
-      j.type = nb.type;
-      j.axis = nb.axis;
-      if (uj.limits) {
-        const auto& L = *uj.limits;
-        if (nb.type != JointType::kContinuous) {
-          if (!(L.lower <= L.upper))
-            throw std::invalid_argument("URDF: <limit> of " + jwho + " has lower " + fmt(L.lower) +
-                                        " > upper " + fmt(L.upper));
-          j.lower = L.lower;
-          j.upper = L.upper;
-        }
-        if (L.velocity < 0.0 || L.effort < 0.0)
-          throw std::invalid_argument("URDF: <limit> of " + jwho +
-                                      " has a negative velocity or effort");
-        if (L.velocity > 0.0) j.velocity_limit = L.velocity;
-        if (L.effort > 0.0) j.effort_limit = L.effort;
-      }
-      const int nbi = static_cast<int>(model.bodies_.size());
-      j.body = nbi;
-      nb.joint = static_cast<int>(model.joints_.size());
-      model.joints_.push_back(j);
-      model.bodies_.push_back(nb);
-      accumulators_.emplace_back();
-      visit(model, *child, nbi, Placement{}, true, uj.name);
+              [](const urdf::Joint* a, const urdf::Joint* b) { return a->name > b->name; });
+    for (const urdf::Joint* j : children) stack.push_back({j, &link, body, X});
+  }
+
+  void addJoint(RobotModel& model, const PendingJoint& pending, std::vector<PendingJoint>& stack) {
+    const urdf::Joint& uj = *pending.joint;
+    const std::string jwho = "joint '" + uj.name + "'";
+    const urdf::Link* child = nullptr;
+    for (const auto& cl : pending.parent_link->child_links)
+      if (cl && cl->name == uj.child_link_name) child = cl.get();
+    if (!child)
+      throw std::invalid_argument("URDF: " + jwho + " names unknown child link '" +
+                                  uj.child_link_name + "'");
+    const Placement Oj = fromUrdfPose(uj.parent_to_joint_origin_transform);
+    if (!Oj.p.allFinite() || !Oj.R.allFinite() ||
+        Oj.p.cwiseAbs().maxCoeff() > urdf_limits::kMaxLength_m)
+      throw std::invalid_argument("URDF: <origin> attribute 'xyz' of " + jwho +
+                                  " is not finite or over " + fmt(urdf_limits::kMaxLength_m) +
+                                  " m");
+    const Placement Xj = pending.X_parent * Oj;
+    if (uj.mimic)
+      throw std::invalid_argument("URDF: " + jwho + " uses <mimic>, which is not supported");
+    if (uj.type == urdf::Joint::FIXED) {
+      addLink(model, *child, pending.body, Xj, false, uj.name, stack);
+      return;
     }
+    Body nb;
+    nb.name = child->name;
+    nb.joint_name = uj.name;
+    nb.parent = pending.body;
+    nb.placement = Xj;
+    switch (uj.type) {
+      case urdf::Joint::REVOLUTE:
+        nb.type = JointType::kRevolute;
+        break;
+      case urdf::Joint::CONTINUOUS:
+        nb.type = JointType::kContinuous;
+        break;
+      case urdf::Joint::PRISMATIC:
+        nb.type = JointType::kPrismatic;
+        break;
+      case urdf::Joint::FLOATING:
+        throw std::invalid_argument("URDF: " + jwho +
+                                    " has type 'floating'; only the root may float (the "
+                                    "model adds the free flyer itself)");
+      case urdf::Joint::PLANAR:
+        throw std::invalid_argument("URDF: " + jwho + " has unsupported type 'planar'");
+      default:
+        throw std::invalid_argument("URDF: " + jwho + " has an unknown joint type");
+    }
+    const Eigen::Vector3d axis(uj.axis.x, uj.axis.y, uj.axis.z);
+    const double axis_norm = axis.stableNorm();
+    if (!std::isfinite(axis_norm) || axis_norm < 1e-12)
+      throw std::invalid_argument("URDF: <axis> attribute 'xyz' of " + jwho +
+                                  " is zero or not finite");
+    nb.axis = axis / axis_norm;
+    Joint j;
+    j.name = uj.name;
+    j.type = nb.type;
+    j.axis = nb.axis;
+    if (uj.limits) {
+      const auto& L = *uj.limits;
+      if (nb.type != JointType::kContinuous) {
+        if (!(L.lower <= L.upper))
+          throw std::invalid_argument("URDF: <limit> of " + jwho + " has lower " + fmt(L.lower) +
+                                      " > upper " + fmt(L.upper));
+        j.lower = L.lower;
+        j.upper = L.upper;
+      }
+      if (!(L.velocity >= 0.0) || !(L.effort >= 0.0) || !std::isfinite(L.velocity) ||
+          !std::isfinite(L.effort))
+        throw std::invalid_argument("URDF: <limit> of " + jwho +
+                                    " has a negative or non-finite velocity or effort");
+      if (L.velocity > 0.0) j.velocity_limit = L.velocity;
+      if (L.effort > 0.0) j.effort_limit = L.effort;
+    }
+    const int nbi = static_cast<int>(model.bodies_.size());
+    j.body = nbi;
+    nb.joint = static_cast<int>(model.joints_.size());
+    model.joints_.push_back(j);
+    model.bodies_.push_back(nb);
+    accumulators_.emplace_back();
+    addLink(model, *child, nbi, Placement{}, true, uj.name, stack);
   }
 };
 
@@ -355,12 +373,9 @@ RobotModel RobotModel::fromUrdfString(const std::string& xml) {
 }
 
 RobotModel RobotModel::fromUrdfFile(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::invalid_argument("URDF: cannot open file '" + path + "'");
-  std::stringstream ss;
-  ss << f.rdbuf();
+  const std::string text = detail::readUrdfFile(path);
   try {
-    return fromUrdfString(ss.str());
+    return fromUrdfString(text);
   } catch (const std::invalid_argument& e) {
     throw std::invalid_argument(std::string(e.what()) + " (file '" + path + "')");
   }

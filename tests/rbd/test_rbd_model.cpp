@@ -379,7 +379,7 @@ TEST(RbdMalformedUrdf, MissingInertialOnMovingLink) {
 }
 
 TEST(RbdMalformedUrdf, ZeroMassOnMovingLink) {
-  expectInvalid(twoLink(inertialXml(0.0, 0.1, 0.1, 0.1)), {"arm", "zero mass"});
+  expectInvalid(twoLink(inertialXml(0.0, 0.1, 0.1, 0.1)), {"arm", "<mass> value is 0"});
 }
 
 TEST(RbdMalformedUrdf, NegativeMass) {

@@ -1,0 +1,1 @@
+<robo name="x"><link name="a"/></robo>

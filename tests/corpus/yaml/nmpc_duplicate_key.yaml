@@ -1,0 +1,2 @@
+horizon: 20
+horizon: 30

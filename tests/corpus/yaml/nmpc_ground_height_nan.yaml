@@ -1,0 +1,2 @@
+limits:
+  ground_height: .nan

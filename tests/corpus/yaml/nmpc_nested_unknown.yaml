@@ -1,0 +1,2 @@
+limits:
+  nope: 1

@@ -1,0 +1,2 @@
+nmpc:
+  horizon: 20

@@ -1,0 +1,2 @@
+wbc:
+  w_torque: 0.001

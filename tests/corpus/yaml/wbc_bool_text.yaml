@@ -1,0 +1,1 @@
+qp_warm_start: maybe

@@ -1,0 +1,1 @@
+wheel_frames: [wheel_L_Link]

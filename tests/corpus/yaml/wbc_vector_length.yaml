@@ -1,0 +1,1 @@
+kp_torso_position: [1, 2]
