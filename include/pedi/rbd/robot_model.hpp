@@ -102,9 +102,12 @@ struct LinkInfo {
 
 class RobotModel {
  public:
-  /// Parse a URDF file / string. Throws std::invalid_argument naming the offending element
-  /// (missing or non-physical inertial on a moving link, unknown joint type, several roots or a
-  /// link with two parents, zero joint axis, ...).
+  /// Parse a URDF file / string; safe to call from several threads at once. Throws
+  /// std::invalid_argument naming the link or joint, element and attribute at fault (unreadable
+  /// or out-of-range number, missing or non-physical inertial on a moving link, unknown joint
+  /// type, several roots or a link with two parents, zero joint axis, a root fixed to 'world',
+  /// ...); a file that is not regular, or a document beyond urdf_limits.hpp, is refused before
+  /// it is parsed (docs/robustness.md).
   static RobotModel fromUrdfFile(const std::string& path);
   static RobotModel fromUrdfString(const std::string& xml);
 
