@@ -5,7 +5,6 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
-#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -98,16 +97,6 @@ class UrdfBuilder {
           "; RobotModel is floating-base only: remove the 'world' link and its joint (the model "
           "adds the free flyer itself)");
     }
-    // urdfdom accepts a link that is the child of two joints (a kinematic loop); refuse it.
-    std::map<std::string, std::string> parent_joint_of;
-    for (const auto& [jname, joint] : urdf.joints_) {
-      auto [it, inserted] = parent_joint_of.emplace(joint->child_link_name, jname);
-      if (!inserted)
-        throw std::invalid_argument("URDF: link '" + joint->child_link_name +
-                                    "' is the child of two joints ('" + it->second + "' and '" +
-                                    jname + "'): kinematic loops are not supported");
-    }
-
     RobotModel model;
     model.name_ = urdf.getName();
     Body rootBody;

@@ -10,9 +10,11 @@
 #include <cstring>
 #include <fstream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <stdexcept>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "pedi/rbd/urdf_limits.hpp"
@@ -199,6 +201,44 @@ void checkNumbers(const tinyxml2::XMLElement& owner, const std::string& who) {
   }
 }
 
+// Refuses a link with two parent joints and a cycle of joints: urdfdom links its tree with
+// shared pointers, so a cycle would also never be freed.
+void checkJointGraph(const tinyxml2::XMLElement& robot) {
+  std::map<std::string, std::pair<std::string, std::string>> parent_of;  // child: joint, parent
+  for (const auto* j = robot.FirstChildElement("joint"); j; j = j->NextSiblingElement("joint")) {
+    const auto* parent = j->FirstChildElement("parent");
+    const auto* child = j->FirstChildElement("child");
+    const char* parent_link = parent ? parent->Attribute("link") : nullptr;
+    const char* child_link = child ? child->Attribute("link") : nullptr;
+    if (!parent_link || !child_link) continue;  // urdfdom names what is missing
+    const char* name = j->Attribute("name");
+    const std::string jname = name ? name : "";
+    const auto [it, inserted] = parent_of.emplace(child_link, std::make_pair(jname, parent_link));
+    if (!inserted)
+      refuse("link '" + std::string(child_link) + "' is the child of two joints ('" +
+             it->second.first + "' and '" + jname + "'): kinematic loops are not supported");
+  }
+  // Walk up from every link; meeting the walk's own start again is a cycle.
+  std::map<std::string, int> state;  // 1: on the current walk, 2: leads to a root
+  for (const auto& entry : parent_of) {
+    std::vector<const std::string*> walk;
+    const std::string* link = &entry.first;
+    while (true) {
+      int& s = state[*link];
+      if (s == 2) break;
+      if (s == 1)
+        refuse("joints form a cycle through link '" + *link + "' (joint '" +
+               parent_of.at(*link).first + "'): kinematic loops are not supported");
+      s = 1;
+      walk.push_back(link);
+      const auto up = parent_of.find(*link);
+      if (up == parent_of.end()) break;
+      link = &up->second.second;
+    }
+    for (const std::string* l : walk) state[*l] = 2;
+  }
+}
+
 std::string ownerName(const tinyxml2::XMLElement& e, const char* kind) {
   const char* name = e.Attribute("name");
   return std::string(kind) + " '" + (name ? name : "") + "'";
@@ -252,6 +292,7 @@ void checkUrdfDocument(const std::string& xml) {
       checkNumbers(*e, ownerName(*e, "material"));
     }
   }
+  checkJointGraph(*robot);
 }
 
 }  // namespace pedi::rbd::detail

@@ -12,10 +12,10 @@ namespace pedi::rbd::detail {
 /// urdf_limits::kMaxBytes (without reading more than that).
 std::string readUrdfFile(const std::string& path);
 
-/// Size, nesting depth and DOCTYPE of the raw text, then, on the parsed XML: one <robot>,
-/// link and joint counts, and every numeric attribute that urdfdom reads (each number finite
-/// and written as a plain decimal, vectors with the right count), naming the link or joint,
-/// the element and the attribute.
+/// Size, nesting depth and DOCTYPE of the raw text, then, on the parsed XML: one <robot>, link
+/// and joint counts, no link with two parents and no cycle of joints, and every numeric
+/// attribute that urdfdom reads (each number finite, written as a plain decimal and in range,
+/// vectors with the right count), naming the link or joint, the element and the attribute.
 void checkUrdfDocument(const std::string& xml);
 
 }  // namespace pedi::rbd::detail

@@ -128,6 +128,10 @@ URDF = [
      two_link(extra=f'  <link name="other">{INERTIAL.format(m="1", i="0.1")}</link>\n'
                     '  <joint name="j2" type="fixed"><parent link="base"/><child link="other"/></joint>\n'
                     '  <joint name="j3" type="fixed"><parent link="other"/><child link="arm"/></joint>\n')),
+    ("joint_self_loop", "urdf", "error", "cycle through link 'arm'",
+     two_link().replace('<parent link="base"/>', '<parent link="arm"/>')),
+    ("joint_cycle", "urdf", "error", "joints form a cycle",
+     two_link(extra='  <joint name="back" type="fixed"><parent link="arm"/><child link="base"/></joint>\n')),
     ("two_roots", "urdf", "error", "parse failed",
      two_link(extra=f'  <link name="island">{INERTIAL.format(m="1", i="0.1")}</link>\n')),
     ("base_fixed_to_world", "urdf", "error", "root link is 'world'",
