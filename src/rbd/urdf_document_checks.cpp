@@ -4,6 +4,7 @@
 #include <sys/stat.h>
 #include <tinyxml2.h>
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -32,21 +33,22 @@ std::string quoted(std::string_view text) {
   return "\"" + s + "\"";
 }
 
+std::string lineOf(const std::string& xml, std::size_t at) {
+  return std::to_string(1 + std::count(xml.begin(), xml.begin() + static_cast<long>(at), '\n'));
+}
+
 // One pass over the raw text: element nesting depth and DOCTYPE, so that neither reaches the
 // XML parser. Comments, CDATA, processing instructions and quoted attribute values are skipped;
 // a construct left open ends the scan (the XML parser then reports it).
 void scanText(const std::string& xml) {
   const std::size_t n = xml.size();
   int depth = 0;
-  std::size_t line = 1;
   auto skipTo = [&](std::size_t from, const char* end) {
     const std::size_t at = xml.find(end, from);
     return at == std::string::npos ? n : at + std::strlen(end);
   };
   for (std::size_t i = 0; i < n;) {
-    const char c = xml[i];
-    if (c == '\n') ++line;
-    if (c != '<') {
+    if (xml[i] != '<') {
       ++i;
       continue;
     }
@@ -57,7 +59,7 @@ void scanText(const std::string& xml) {
     } else if (xml.compare(i, 2, "<?") == 0) {
       i = skipTo(i + 2, "?>");
     } else if (xml.compare(i, 9, "<!DOCTYPE") == 0) {
-      refuse("line " + std::to_string(line) +
+      refuse("line " + lineOf(xml, i) +
              ": <!DOCTYPE> is not supported (no DTD or entity expansion); remove the "
              "declaration");
     } else if (xml.compare(i, 2, "<!") == 0) {
@@ -81,7 +83,7 @@ void scanText(const std::string& xml) {
       if (closing) {
         --depth;
       } else if (xml[j - 1] != '/' && ++depth > urdf_limits::kMaxElementDepth) {
-        refuse("line " + std::to_string(line) + ": elements nested deeper than " +
+        refuse("line " + lineOf(xml, i) + ": elements nested deeper than " +
                std::to_string(urdf_limits::kMaxElementDepth) + " levels");
       }
       i = j + 1;
@@ -250,18 +252,17 @@ std::string readUrdfFile(const std::string& path) {
   struct stat st {};
   if (::stat(path.c_str(), &st) != 0) refuse("cannot open file '" + path + "'");
   if (!S_ISREG(st.st_mode)) refuse("'" + path + "' is not a regular file");
-  if (static_cast<unsigned long long>(st.st_size) > urdf_limits::kMaxBytes)
-    refuse("file '" + path + "' has " + std::to_string(st.st_size) + " bytes, over the limit of " +
+  const auto size = static_cast<unsigned long long>(st.st_size);
+  if (size > urdf_limits::kMaxBytes)
+    refuse("file '" + path + "' has " + std::to_string(size) + " bytes, over the limit of " +
            std::to_string(urdf_limits::kMaxBytes));
   std::ifstream f(path, std::ios::binary);
   if (!f) refuse("cannot open file '" + path + "'");
-  // Read at most one byte past the limit: the file may have grown since stat().
-  std::string text(urdf_limits::kMaxBytes + 1, '\0');
+  // One byte more than stat() said, to notice a file that grows while it is read.
+  std::string text(static_cast<std::size_t>(size) + 1, '\0');
   f.read(text.data(), static_cast<std::streamsize>(text.size()));
   text.resize(static_cast<std::size_t>(f.gcount()));
-  if (text.size() > urdf_limits::kMaxBytes)
-    refuse("file '" + path + "' is over the limit of " + std::to_string(urdf_limits::kMaxBytes) +
-           " bytes");
+  if (text.size() > size) refuse("file '" + path + "' grew while it was read");
   return text;
 }
 

@@ -173,12 +173,19 @@ TEST(UrdfHostileInput, NotARegularFileOrTooLarge) {
     EXPECT_NE(std::string(e.what()).find("over the limit"), std::string::npos) << e.what();
   }
   std::filesystem::remove(big);
+  // A regular file whose size stat() does not know (procfs reports 0 bytes).
+  try {
+    (void)RobotModel::fromUrdfFile("/proc/self/status");
+    ADD_FAILURE();
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("grew while it was read"), std::string::npos) << e.what();
+  }
   EXPECT_NE(refusal(std::string(urdf_limits::kMaxBytes + 1, ' ')).find("over the limit"),
             std::string::npos);
 }
 
 TEST(UrdfHostileInput, DoctypeIsRefusedAsUnsupported) {
-  expectRefused("<?xml version=\"1.0\"?>\n<!DOCTYPE robot>\n" + tron1Text(), {"DOCTYPE"});
+  expectRefused("<?xml version=\"1.0\"?>\n<!DOCTYPE robot>\n" + tron1Text(), {"line 2", "DOCTYPE"});
   expectRefused("<!DOCTYPE robot [<!ENTITY m \"1\">]>" + tron1Text(), {"line 1", "DOCTYPE"});
 }
 
