@@ -52,11 +52,12 @@ endif()
 option(PEDI_BUILD_SIM "Build the MuJoCo simulation harness (pedipulation::sim)" ${_pedi_sim_default})
 
 # ---- the library ---------------------------------------------------------------------------
-# Every .cpp under src/ except the MuJoCo harness (src/sim) and the Tron1 SDK binding
-# (src/hw/tron1/sdk) is part of pedipulation.
+# Every .cpp under src/ except the MuJoCo harness (src/sim), the Tron1 SDK binding
+# (src/hw/tron1/sdk) and the LCM transport (src/transport/lcm) is part of pedipulation.
 file(GLOB_RECURSE PEDI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 list(FILTER PEDI_SOURCES EXCLUDE REGEX "/src/sim/")
 list(FILTER PEDI_SOURCES EXCLUDE REGEX "/src/hw/tron1/sdk/")
+list(FILTER PEDI_SOURCES EXCLUDE REGEX "/src/transport/lcm/")
 add_library(pedipulation SHARED ${PEDI_SOURCES})
 add_library(pedipulation::pedipulation ALIAS pedipulation)
 set_target_properties(pedipulation PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
@@ -107,6 +108,9 @@ endif()
 
 # ---- Tron1 SDK binding (docs/hardware.md) ---------------------------------------------------
 include(PediLimxSdk)
+
+# ---- LCM transport (docs/transport.md) ------------------------------------------------------
+include(PediLcm)
 
 # ---- code generation -----------------------------------------------------------------------
 include(PediCodegen)

@@ -9,6 +9,7 @@ PKGS=(build-essential clang cmake pkg-config ccache git                # toolcha
       libopenblas0-serial                                               # Ipopt's fast BLAS
       libgtest-dev libgmock-dev libbenchmark-dev                        # tests, benchmarks
       libmujoco-dev                                                     # sim, MuJoCo cross-checks
+      liblcm-dev liblcm-bin                                             # LCM transport (lcm-gen)
       libegl-dev libegl-mesa0 libgl1-mesa-dri                           # off-screen rendering
       python3 python3-sympy python3-numpy python3-matplotlib)           # codegen, plots
 missing=()
