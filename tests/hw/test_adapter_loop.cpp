@@ -14,36 +14,10 @@
 #include "pedi/hw/tron1/safety_guard.hpp"
 #include "pedi/rbd/trb_from_urdf.hpp"
 #include "pedi/sim/mujoco_sim.hpp"
+#include "pedi/sim/sdk_messages.hpp"
 
 namespace pedi::hw::tron1 {
 namespace {
-
-/// The SDK-shaped messages of what the simulated robot senses now.
-void senseAsSdk(sim::MujocoSim& sim, const JointMap& map, std::uint64_t epoch_ns, RobotState& state,
-                ImuData& imu) {
-  const sim::SensorReading& r = sim.sense();
-  const auto stamp = epoch_ns + static_cast<std::uint64_t>(std::llround(r.time_s * 1e9));
-  state.stamp = imu.stamp = stamp;
-  map.toSdk(r.q, state.q);
-  map.toSdk(r.dq, state.dq);
-  map.toSdk(r.tau, state.tau);
-  for (int k = 0; k < 4; ++k) imu.quat[k] = static_cast<float>(r.imu.quat_wxyz[k]);
-  for (int k = 0; k < 3; ++k) {
-    imu.gyro[k] = static_cast<float>(r.imu.gyro_radps[k]);
-    imu.acc[k] = static_cast<float>(r.imu.acc_mps2[k]);
-  }
-}
-
-/// A RobotCmd as the simulator's drive law takes it (joints() order).
-void commandToSim(const JointMap& map, const RobotCmd& cmd, sim::JointCommand& jc) {
-  map.toModel(cmd.tau, jc.tau_ff);
-  map.toModel(cmd.q, jc.q_des);
-  map.toModel(cmd.dq, jc.dq_des);
-  for (int i = 0; i < kNumMotors; ++i) {
-    jc.kp[map.modelIndex(i)] = cmd.Kp[i];
-    jc.kd[map.modelIndex(i)] = cmd.Kd[i];
-  }
-}
 
 TEST(Tron1AdapterLoop, MujocoRobotStandsTwoSecondsThroughTheSdkMessages) {
   const rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
@@ -73,7 +47,7 @@ TEST(Tron1AdapterLoop, MujocoRobotStandsTwoSecondsThroughTheSdkMessages) {
   long damping_ticks = 0, limited_ticks = 0, estimator_rejects = 0;
   const int ticks = 2000, physics_per_tick = 4, ticks_per_nmpc = 10;
   for (int k = 0; k < ticks; ++k) {
-    senseAsSdk(sim, map, epoch, rs, imu);
+    sim::senseAsSdk(sim, map, epoch, rs, imu);
     toEstimatorInput(map, rs, imu, epoch, in);
     for (int i = 0; i < 2; ++i) in.modes[i] = ctrl.wbcReference().wheels[i].mode;
     const EstimatorOutput& out = est.update(in);
@@ -93,7 +67,7 @@ TEST(Tron1AdapterLoop, MujocoRobotStandsTwoSecondsThroughTheSdkMessages) {
     const SafetyStatus s = guard.apply(rs, imu, cmd);
     damping_ticks += (s == SafetyStatus::Damping);
     limited_ticks += (s == SafetyStatus::Limited);
-    commandToSim(map, cmd, jc);
+    sim::toJointCommand(map, cmd, jc);
     sim.setCommand(jc);
     for (int p = 0; p < physics_per_tick; ++p) sim.step();
     sim.trueState(q, v);
