@@ -114,7 +114,8 @@ bool RealtimeRunner::runFor(double duration_s) {
       wbc_loop_.end(monotonicNowNs());
     }
   }
-  run_ns_ += std::min(monotonicNowNs(), t_end) - t_begin;
+  // a run that reached its end was idle until t_end
+  run_ns_ += (stopped ? monotonicNowNs() : t_end) - t_begin;
   return !stopped;
 }
 

@@ -38,7 +38,7 @@ void WallClockRobot::stop() {
   if (thread_.joinable()) thread_.join();
 }
 
-void WallClockRobot::runFor(double duration_s) {
+void WallClockRobot::runFor(double duration_s, const std::function<void()>& each_tick) {
   policy_message_ = runtime::applyToCurrentThread(cfg_.policy).message;
   const std::int64_t t0 = runtime::monotonicNowNs();
   const std::int64_t t_end =
@@ -49,6 +49,7 @@ void WallClockRobot::runFor(double duration_s) {
     runtime::sleepUntilNs(loop_.nextReleaseNs());
     loop_.begin(runtime::monotonicNowNs());
     tick();
+    if (each_tick) each_tick();
     loop_.end(runtime::monotonicNowNs());
   }
 }
@@ -63,7 +64,8 @@ void WallClockRobot::tick() noexcept {
     ++no_command_;
     stale_ += (s == transport::ReceiveStatus::Stale);
   }
-  for (int i = 0; i < steps_per_tick_; ++i) sim_.step();
+  if (commands_ > 0 || !cfg_.hold_until_first_command)
+    for (int i = 0; i < steps_per_tick_; ++i) sim_.step();
   senseAsSdk(sim_, map_, epoch_ns_, state_, imu_);
   link_.publishState(state_, imu_);
 }

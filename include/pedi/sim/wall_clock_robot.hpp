@@ -1,8 +1,8 @@
 #pragma once
 // The MuJoCo robot played in wall-clock time behind a transport's robot end, as LimX's MuJoCo
 // simulator plays Tron1 behind the SDK: every period (1 ms by default) it takes the latest
-// command (zero-order hold; zero torque and gains before the first), steps the physics by one
-// period, and publishes the state and IMU stamped epoch + simulated time.
+// command (zero-order hold), steps the physics by one period, and publishes the state and IMU
+// stamped epoch + simulated time. Until the first command the physics is held (configurable).
 //
 //   pedi::sim::WallClockRobot robot(sim, map, link.robotEnd());
 //   robot.start();                 // on its own thread; or robot.runFor(seconds) on this one
@@ -11,6 +11,7 @@
 //   robot.lastCommand();           // what the controller sent last
 #include <atomic>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <thread>
 
@@ -26,6 +27,9 @@ struct WallClockRobotConfig {
   double rate_hz = 1000.0;  ///< state publication and command pick-up; a multiple of the physics
   /// Applied to the robot's thread at start() / runFor() (refusals are reported, not fatal).
   runtime::ThreadPolicy policy{};
+  /// The physics waits (the robot held in its initial pose, as on its stand) until the first
+  /// command arrives; the state is published meanwhile. Off: it falls until a controller acts.
+  bool hold_until_first_command = true;
 };
 
 class WallClockRobot {
@@ -42,8 +46,9 @@ class WallClockRobot {
   void start();
   void stop();
   /// Runs on the calling thread for duration_s (<= 0: until stop() from another thread or a
-  /// shutdown signal, runtime::shutdownRequested()).
-  void runFor(double duration_s);
+  /// shutdown signal, runtime::shutdownRequested()); `each_tick` (optional) runs after every
+  /// tick's physics, on this thread (a logger may read the simulator there).
+  void runFor(double duration_s, const std::function<void()>& each_tick = {});
 
   /// Read after stop() (or from the thread that runs it).
   const hw::tron1::RobotCmd& lastCommand() const { return cmd_; }

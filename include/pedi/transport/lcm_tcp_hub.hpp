@@ -49,4 +49,9 @@ class LcmTcpHub {
   std::thread thread_;
 };
 
+/// Waits until a TCP connection to address:port succeeds (a hub in another process is up), for
+/// at most timeout_s. Connect before creating an LcmBus on it: LCM's tcpq client retries a
+/// failed connection on every publish, printing a line each time.
+bool waitForTcpListener(const std::string& address, std::uint16_t port, double timeout_s);
+
 }  // namespace pedi::transport
