@@ -120,7 +120,7 @@ int runSim(const Options& o) {
   long tick = 0;
   // runs until the controller process's SIGTERM (or Ctrl-C), at most duration + 10 s
   robot_sim.runFor(o.duration_s + 10.0, [&] {
-    if (pedi::runtime::shutdownRequested()) robot_sim.stop();
+    if (pedi::runtime::shutdownRequested()) robot_sim.stop();  // ends runFor after this tick
     if (++tick % 10) return;
     sim.trueState(q, v);
     const pedi::sim::TorsoMotion m = pedi::sim::torsoMotion(q, v);

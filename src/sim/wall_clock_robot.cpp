@@ -4,7 +4,6 @@
 #include <stdexcept>
 
 #include "pedi/runtime/clock.hpp"
-#include "pedi/runtime/shutdown_signal.hpp"
 #include "pedi/sim/sdk_messages.hpp"
 
 namespace pedi::sim {
@@ -44,8 +43,7 @@ void WallClockRobot::runFor(double duration_s, const std::function<void()>& each
   const std::int64_t t_end =
       duration_s > 0.0 ? t0 + static_cast<std::int64_t>(duration_s * 1e9) : INT64_MAX;
   loop_.restart(t0);
-  while (!stop_.load(std::memory_order_relaxed) &&
-         !(duration_s <= 0.0 && runtime::shutdownRequested()) && loop_.nextReleaseNs() < t_end) {
+  while (!stop_.load(std::memory_order_relaxed) && loop_.nextReleaseNs() < t_end) {
     runtime::sleepUntilNs(loop_.nextReleaseNs());
     loop_.begin(runtime::monotonicNowNs());
     tick();

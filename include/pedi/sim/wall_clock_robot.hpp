@@ -45,9 +45,9 @@ class WallClockRobot {
   /// Runs on its own thread until stop().
   void start();
   void stop();
-  /// Runs on the calling thread for duration_s (<= 0: until stop() from another thread or a
-  /// shutdown signal, runtime::shutdownRequested()); `each_tick` (optional) runs after every
-  /// tick's physics, on this thread (a logger may read the simulator there).
+  /// Runs on the calling thread for duration_s (<= 0: until stop() from another thread or from
+  /// `each_tick`); `each_tick` (optional) runs after every tick's physics, on this thread (a
+  /// logger may read the simulator there, a signal check may call stop()).
   void runFor(double duration_s, const std::function<void()>& each_tick = {});
 
   /// Read after stop() (or from the thread that runs it).
