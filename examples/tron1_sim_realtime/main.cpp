@@ -99,6 +99,8 @@ int runSim(const Options& o) {
   pedi::runtime::installShutdownHandlers();
   // forked: Ctrl-C stops the controller, which sends damping and then SIGTERMs this process
   if (o.role == "both") std::signal(SIGINT, SIG_IGN);
+  // the hub's thread inherits this (real-time, any CPU): a starved hub delays every message
+  const std::string hub_policy = pedi::runtime::applyToCurrentThread({74, -1}).message;
   pedi::transport::LcmTcpHub hub(static_cast<std::uint16_t>(o.port));
   pedi::transport::LcmBus bus(hub.url());
   pedi::transport::LcmRobotEnd link(bus, {}, 0.05);
@@ -109,8 +111,8 @@ int runSim(const Options& o) {
   pedi::sim::WallClockRobotConfig rc;
   rc.policy = {75, 1};  // above the NMPC thread that shares CPU 1 on a two-core machine
   pedi::sim::WallClockRobot robot_sim(sim, map, link, rc);
-  std::printf("[sim] hub %s, MuJoCo at %.0f Hz physics, state at %.0f Hz\n", hub.url().c_str(),
-              1.0 / sim.physicsDt(), rc.rate_hz);
+  std::printf("[sim] hub %s (%s), MuJoCo at %.0f Hz physics, state at %.0f Hz\n", hub.url().c_str(),
+              hub_policy.c_str(), 1.0 / sim.physicsDt(), rc.rate_hz);
 
   pedi::sim::CsvLog log(o.out + "/tron1_sim_truth.csv",
                         {"t_s", "height_m", "forward_speed_mps", "yaw_rate_radps"});
