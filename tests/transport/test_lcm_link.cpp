@@ -209,7 +209,7 @@ TEST(LcmLink, TcpHubOnLoopbackCarriesBothWaysBetweenTwoBuses) {
   EXPECT_EQ(hub.clients(), 2);
 }
 
-TEST(LcmLink, PublishAndReceiveDoNotAllocateInTheLibraryOverTcpq) {
+TEST(LcmLink, PublishPollAndTheHubDoNotAllocateOverTcpq) {
   if (!test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
   LcmTcpHub hub(0);
   LcmBus robot_bus(hub.url()), ctrl_bus(hub.url());
@@ -232,8 +232,7 @@ TEST(LcmLink, PublishAndReceiveDoNotAllocateInTheLibraryOverTcpq) {
   const auto st = test::distinctState(1000);
   const auto im = test::distinctImu(1000);
   const auto cm = test::distinctCmd(1000);
-  // the hub (another thread of this process) allocates while it forwards; count this thread's
-  // publishes and polls only by pausing between them so that the hub is idle
+  // counts the whole process: this thread's publishes and polls, and the hub's forwarding
   std::size_t allocs = 0;
   for (int k = 0; k < 50; ++k) {
     std::this_thread::sleep_for(std::chrono::milliseconds(2));

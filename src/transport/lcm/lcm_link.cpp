@@ -135,6 +135,23 @@ class Outbox {
   LinkStats stats_;
 };
 
+/// One stream out and one in: an end of the robot link.
+template <class OutMsg, class InMsg>
+struct Duplex {
+  Duplex(LcmBus& bus, const std::string& out_channel, const std::string& in_channel,
+         double stale_after_s)
+      : out(bus, out_channel, out_msg), in(bus, in_channel, stale_after_s, InMsg{}) {}
+  const LinkStats& combinedStats() {
+    const LinkStats &o = out.stats(), &i = in.stats();
+    stats = {o.published, o.publish_failures, i.received, i.rejected};
+    return stats;
+  }
+  OutMsg out_msg{};  ///< filled by the end, then published (declared before `out`)
+  Outbox<OutMsg> out;
+  Inbox<InMsg> in;
+  LinkStats stats;
+};
+
 // ---- message <-> SDK mirror --------------------------------------------------------------------
 
 template <class Dst, class Src>
@@ -276,14 +293,9 @@ int LcmBus::waitOne(int timeout_ms) noexcept {
 
 // ---- robot end --------------------------------------------------------------------------------
 
-struct LcmRobotEnd::Impl {
+struct LcmRobotEnd::Impl : Duplex<pedi_lcm::robot_state_t, pedi_lcm::robot_cmd_t> {
   Impl(LcmBus& bus, const LcmChannels& ch, double stale_after_s)
-      : out(bus, ch.state, state_msg),
-        in(bus, ch.command, stale_after_s, pedi_lcm::robot_cmd_t{}) {}
-  pedi_lcm::robot_state_t state_msg{};
-  Outbox<pedi_lcm::robot_state_t> out;
-  Inbox<pedi_lcm::robot_cmd_t> in;
-  LinkStats stats;
+      : Duplex(bus, ch.state, ch.command, stale_after_s) {}
 };
 
 LcmRobotEnd::LcmRobotEnd(LcmBus& bus, const LcmChannels& channels, double stale_after_s)
@@ -292,8 +304,8 @@ LcmRobotEnd::~LcmRobotEnd() = default;
 
 bool LcmRobotEnd::publishState(const hw::tron1::RobotState& state,
                                const hw::tron1::ImuData& imu) noexcept {
-  toLcm(state, imu, impl_->state_msg);
-  return impl_->out.publish(impl_->state_msg);
+  toLcm(state, imu, impl_->out_msg);
+  return impl_->out.publish(impl_->out_msg);
 }
 
 ReceiveStatus LcmRobotEnd::receiveCommand(hw::tron1::RobotCmd& cmd) noexcept {
@@ -302,22 +314,13 @@ ReceiveStatus LcmRobotEnd::receiveCommand(hw::tron1::RobotCmd& cmd) noexcept {
   return s;
 }
 
-const LinkStats& LcmRobotEnd::stats() const {
-  const LinkStats &o = impl_->out.stats(), &i = impl_->in.stats();
-  impl_->stats = {o.published, o.publish_failures, i.received, i.rejected};
-  return impl_->stats;
-}
+const LinkStats& LcmRobotEnd::stats() const { return impl_->combinedStats(); }
 
 // ---- controller end -----------------------------------------------------------------------------
 
-struct LcmControllerEnd::Impl {
+struct LcmControllerEnd::Impl : Duplex<pedi_lcm::robot_cmd_t, pedi_lcm::robot_state_t> {
   Impl(LcmBus& bus, const LcmChannels& ch, double stale_after_s)
-      : out(bus, ch.command, cmd_msg),
-        in(bus, ch.state, stale_after_s, pedi_lcm::robot_state_t{}) {}
-  pedi_lcm::robot_cmd_t cmd_msg{};
-  Outbox<pedi_lcm::robot_cmd_t> out;
-  Inbox<pedi_lcm::robot_state_t> in;
-  LinkStats stats;
+      : Duplex(bus, ch.command, ch.state, stale_after_s) {}
 };
 
 LcmControllerEnd::LcmControllerEnd(LcmBus& bus, const LcmChannels& channels, double stale_after_s)
@@ -325,8 +328,8 @@ LcmControllerEnd::LcmControllerEnd(LcmBus& bus, const LcmChannels& channels, dou
 LcmControllerEnd::~LcmControllerEnd() = default;
 
 bool LcmControllerEnd::publishCommand(const hw::tron1::RobotCmd& cmd) noexcept {
-  toLcm(cmd, impl_->cmd_msg);
-  return impl_->out.publish(impl_->cmd_msg);
+  toLcm(cmd, impl_->out_msg);
+  return impl_->out.publish(impl_->out_msg);
 }
 
 ReceiveStatus LcmControllerEnd::receiveState(hw::tron1::RobotState& state,
@@ -336,11 +339,7 @@ ReceiveStatus LcmControllerEnd::receiveState(hw::tron1::RobotState& state,
   return s;
 }
 
-const LinkStats& LcmControllerEnd::stats() const {
-  const LinkStats &o = impl_->out.stats(), &i = impl_->in.stats();
-  impl_->stats = {o.published, o.publish_failures, i.received, i.rejected};
-  return impl_->stats;
-}
+const LinkStats& LcmControllerEnd::stats() const { return impl_->combinedStats(); }
 
 // ---- plans
 // ---------------------------------------------------------------------------------------

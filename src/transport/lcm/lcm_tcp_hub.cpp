@@ -165,8 +165,8 @@ void LcmTcpHub::serve() {
           st.channel.resize(channel_len);
           ok = readFully(c.fd, st.channel.data(), channel_len);
         }
-        std::string& channel = st.channel_name;  // reused: no allocation per message
-        channel.assign(st.channel.begin(), st.channel.end());
+        std::string& channel = st.channel_name;                // reused: no allocation per message
+        channel.assign(st.channel.data(), st.channel.size());  // (an iterator range would copy)
         if (ok && type == kSubscribe) {
           Subscription sub;
           sub.pattern = channel;
