@@ -57,7 +57,6 @@ void BM_LcmTcpqStateMessageThroughTheHub(benchmark::State& st) {
   pedi::transport::LcmBus robot_bus(hub.url()), ctrl_bus(hub.url());
   pedi::transport::LcmRobotEnd robot(robot_bus);
   pedi::transport::LcmControllerEnd ctrl(ctrl_bus, {}, 1.0);
-  pedi::hw::tron1::RobotState out;
   pedi::hw::tron1::ImuData imu;
   for (int i = 0; i < 1000 && ctrl.stats().received == 0; ++i) {  // subscriptions reach the hub
     robot.publishState(state(1), imu);
