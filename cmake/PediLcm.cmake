@@ -4,6 +4,7 @@
 # by `lcm-gen --cpp` and used only inside the library (the public headers do not include it).
 # Debian's lcm.pc requires glib's .pc files, which liblcm-dev does not pull in, so the library
 # is looked for directly.
+include(GNUInstallDirs)  # install dirs for pedipulation_lcm
 option(PEDI_WITH_LCM "Build the LCM transport (pedipulation::lcm) when LCM is found" ON)
 if(PEDI_WITH_LCM)
   find_path(LCM_INCLUDE_DIR lcm/lcm.h)
@@ -30,6 +31,12 @@ if(PEDI_WITH_LCM)
     target_include_directories(pedipulation_lcm PRIVATE ${PEDI_LCM_GEN_DIR})
     target_include_directories(pedipulation_lcm SYSTEM PRIVATE ${LCM_INCLUDE_DIR})
     target_link_libraries(pedipulation_lcm PUBLIC pedipulation PRIVATE ${LCM_LIBRARY} Threads::Threads)
+    set_target_properties(pedipulation_lcm PROPERTIES VERSION ${PROJECT_VERSION} SOVERSION 0
+                                                      EXPORT_NAME lcm)
+    install(TARGETS pedipulation_lcm EXPORT pedipulationTargets
+      LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+      RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
     message(STATUS "pedipulation: LCM found (${LCM_LIBRARY}), building pedipulation::lcm")
   else()
     message(STATUS "pedipulation: LCM not found (liblcm-dev, liblcm-bin), skipping pedipulation::lcm")
