@@ -126,6 +126,13 @@ void RealtimeRunner::estimatorTick() noexcept {
   if (s == transport::ReceiveStatus::Stale) ++counts_.stale_ticks;
   if (s != transport::ReceiveStatus::New) return;
   ++counts_.states_received;
+  // a robot that republishes its last state (a simulator held before the first command)
+  if (have_stamp_ && rs_.stamp == last_stamp_) {
+    ++counts_.repeated_states;
+    return;
+  }
+  have_stamp_ = true;
+  last_stamp_ = rs_.stamp;
   if (origin_stamp_ == 0) origin_stamp_ = rs_.stamp;
   hw::tron1::toEstimatorInput(map_, rs_, imu_, origin_stamp_, est_in_);
   for (int i = 0; i < 2; ++i) est_in_.modes[i] = ctrl_.wbcReference().wheels[i].mode;
@@ -200,12 +207,12 @@ void RealtimeRunner::printReport(std::FILE* out) const {
   std::fprintf(out,
                "  NMPC      %.1f Hz solved (%.0f Hz posted), failures %ld, last solve %.2f ms\n"
                "  link      states %ld, stale ticks %ld, ticks before a state %ld, estimator "
-               "rejects %ld, commands %ld (failed %ld), damping ticks %ld\n",
+               "rejects %ld, repeated states %ld, commands %ld (failed %ld), damping ticks %ld\n",
                r.wall_s > 0 ? r.nmpc_solves / r.wall_s : 0.0,
                r.wall_s > 0 ? r.nmpc_posts / r.wall_s : 0.0, r.nmpc_failures,
                1e3 * ctrl_.stats().last_nmpc_solve_time_s, r.states_received, r.stale_ticks,
-               r.no_state_ticks, r.estimator_rejects, r.commands_published, r.publish_failures,
-               r.damping_ticks);
+               r.no_state_ticks, r.estimator_rejects, r.repeated_states, r.commands_published,
+               r.publish_failures, r.damping_ticks);
 }
 
 }  // namespace pedi::runtime

@@ -11,12 +11,12 @@
 //   runner.shutdown();            // damping command sent last, planner stopped
 //   runner.printReport(stdout);   // rates, deadline misses, latency percentiles
 //
-// Per estimator tick: the latest state and IMU from the link -> toEstimatorInput (contact modes
-// from the controller's WBC reference) -> StateEstimator. Per WBC tick: the NMPC input posted
-// when due, LocomotionController::computeTorques on the latest estimate, toRobotCmd, the
-// SafetyGuard, publish. Before the first state the runner publishes the damping command. No
-// tick allocates or throws; a rejected estimate keeps the previous one, a stale link trips the
-// guard's watchdog (damping).
+// Per estimator tick: the latest state and IMU from the link (a repeated stamp is skipped) ->
+// toEstimatorInput (contact modes from the controller's WBC reference) -> StateEstimator. Per WBC
+// tick: the NMPC input posted when due, LocomotionController::computeTorques on the latest
+// estimate, toRobotCmd, the SafetyGuard, publish. Before the first state the runner publishes the
+// damping command. No tick allocates or throws; a rejected estimate keeps the previous one, a stale
+// link trips the guard's watchdog (damping).
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -57,7 +57,8 @@ struct RealtimeReport {
   LoopReport estimator, wbc;
   long nmpc_posts = 0, nmpc_solves = 0, nmpc_failures = 0;
   long states_received = 0, stale_ticks = 0, no_state_ticks = 0, estimator_rejects = 0;
-  long damping_ticks = 0;  ///< WBC ticks on which the SafetyGuard commanded damping
+  long repeated_states = 0;  ///< new messages with the last one's stamp: not estimated again
+  long damping_ticks = 0;    ///< WBC ticks on which the SafetyGuard commanded damping
   long commands_published = 0, publish_failures = 0;
 };
 
@@ -117,7 +118,8 @@ class RealtimeRunner {
   hw::tron1::RobotCmd cmd_;
   EstimatorInput est_in_;
   WbcState state_;
-  std::uint64_t origin_stamp_ = 0;
+  std::uint64_t origin_stamp_ = 0, last_stamp_ = 0;
+  bool have_stamp_ = false;
   bool have_state_ = false, started_ = false, shut_down_ = false;
   volatile bool stop_ = false;
   std::string policy_message_;
