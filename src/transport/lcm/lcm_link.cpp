@@ -8,7 +8,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <iterator>
 #include <stdexcept>
+#include <type_traits>
 #include <vector>
 
 #include "pedi/runtime/clock.hpp"
@@ -159,44 +161,50 @@ void copyArray(Dst& dst, const Src& src, int n) {
   for (int i = 0; i < n; ++i) dst[i] = src[i];
 }
 
-void toLcm(const hw::tron1::RobotState& s, const hw::tron1::ImuData& imu,
-           pedi_lcm::robot_state_t& m) {
-  m.stamp_ns = static_cast<std::int64_t>(s.stamp);
-  copyArray(m.tau, s.tau, hw::tron1::kNumMotors);
-  copyArray(m.q, s.q, hw::tron1::kNumMotors);
-  copyArray(m.dq, s.dq, hw::tron1::kNumMotors);
-  m.imu_stamp_ns = static_cast<std::int64_t>(imu.stamp);
-  copyArray(m.acc, imu.acc, 3);
-  copyArray(m.gyro, imu.gyro, 3);
-  copyArray(m.quat, imu.quat, 4);
+/// dst = src for a number, element by element for an array (with the element type's cast).
+template <class Dst, class Src>
+void assignField(Dst& dst, const Src& src) {
+  if constexpr (std::is_arithmetic_v<Dst>) {
+    dst = static_cast<Dst>(src);
+  } else {
+    for (std::size_t i = 0; i < std::size(dst); ++i)
+      dst[i] = static_cast<std::decay_t<decltype(dst[0])>>(src[i]);
+  }
 }
-void fromLcm(const pedi_lcm::robot_state_t& m, hw::tron1::RobotState& s, hw::tron1::ImuData& imu) {
-  s.stamp = static_cast<std::uint64_t>(m.stamp_ns);
-  copyArray(s.tau, m.tau, hw::tron1::kNumMotors);
-  copyArray(s.q, m.q, hw::tron1::kNumMotors);
-  copyArray(s.dq, m.dq, hw::tron1::kNumMotors);
-  imu.stamp = static_cast<std::uint64_t>(m.imu_stamp_ns);
-  copyArray(imu.acc, m.acc, 3);
-  copyArray(imu.gyro, m.gyro, 3);
-  copyArray(imu.quat, m.quat, 4);
+struct ToLcm {
+  template <class L, class S>
+  void operator()(L& lcm, const S& sdk) const {
+    assignField(lcm, sdk);
+  }
+};
+struct FromLcm {
+  template <class L, class S>
+  void operator()(const L& lcm, S& sdk) const {
+    assignField(sdk, lcm);
+  }
+};
+
+/// The LCM message's fields paired with the SDK mirror's, for either direction.
+template <class Msg, class State, class Imu, class Copy>
+void stateFields(Msg& m, State& s, Imu& imu, Copy copy) {
+  copy(m.stamp_ns, s.stamp);
+  copy(m.tau, s.tau);
+  copy(m.q, s.q);
+  copy(m.dq, s.dq);
+  copy(m.imu_stamp_ns, imu.stamp);
+  copy(m.acc, imu.acc);
+  copy(m.gyro, imu.gyro);
+  copy(m.quat, imu.quat);
 }
-void toLcm(const hw::tron1::RobotCmd& c, pedi_lcm::robot_cmd_t& m) {
-  m.stamp_ns = static_cast<std::int64_t>(c.stamp);
-  for (int i = 0; i < hw::tron1::kNumMotors; ++i) m.mode[i] = static_cast<std::int8_t>(c.mode[i]);
-  copyArray(m.q, c.q, hw::tron1::kNumMotors);
-  copyArray(m.dq, c.dq, hw::tron1::kNumMotors);
-  copyArray(m.tau, c.tau, hw::tron1::kNumMotors);
-  copyArray(m.Kp, c.Kp, hw::tron1::kNumMotors);
-  copyArray(m.Kd, c.Kd, hw::tron1::kNumMotors);
-}
-void fromLcm(const pedi_lcm::robot_cmd_t& m, hw::tron1::RobotCmd& c) {
-  c.stamp = static_cast<std::uint64_t>(m.stamp_ns);
-  for (int i = 0; i < hw::tron1::kNumMotors; ++i) c.mode[i] = static_cast<std::uint8_t>(m.mode[i]);
-  copyArray(c.q, m.q, hw::tron1::kNumMotors);
-  copyArray(c.dq, m.dq, hw::tron1::kNumMotors);
-  copyArray(c.tau, m.tau, hw::tron1::kNumMotors);
-  copyArray(c.Kp, m.Kp, hw::tron1::kNumMotors);
-  copyArray(c.Kd, m.Kd, hw::tron1::kNumMotors);
+template <class Msg, class Cmd, class Copy>
+void commandFields(Msg& m, Cmd& c, Copy copy) {
+  copy(m.stamp_ns, c.stamp);
+  copy(m.mode, c.mode);
+  copy(m.q, c.q);
+  copy(m.dq, c.dq);
+  copy(m.tau, c.tau);
+  copy(m.Kp, c.Kp);
+  copy(m.Kd, c.Kd);
 }
 
 struct PlanDims {
@@ -304,13 +312,13 @@ LcmRobotEnd::~LcmRobotEnd() = default;
 
 bool LcmRobotEnd::publishState(const hw::tron1::RobotState& state,
                                const hw::tron1::ImuData& imu) noexcept {
-  toLcm(state, imu, impl_->out_msg);
+  stateFields(impl_->out_msg, state, imu, ToLcm{});
   return impl_->out.publish(impl_->out_msg);
 }
 
 ReceiveStatus LcmRobotEnd::receiveCommand(hw::tron1::RobotCmd& cmd) noexcept {
   const ReceiveStatus s = impl_->in.poll();
-  if (s != ReceiveStatus::NothingYet) fromLcm(impl_->in.latest(), cmd);
+  if (s != ReceiveStatus::NothingYet) commandFields(impl_->in.latest(), cmd, FromLcm{});
   return s;
 }
 
@@ -328,14 +336,14 @@ LcmControllerEnd::LcmControllerEnd(LcmBus& bus, const LcmChannels& channels, dou
 LcmControllerEnd::~LcmControllerEnd() = default;
 
 bool LcmControllerEnd::publishCommand(const hw::tron1::RobotCmd& cmd) noexcept {
-  toLcm(cmd, impl_->out_msg);
+  commandFields(impl_->out_msg, cmd, ToLcm{});
   return impl_->out.publish(impl_->out_msg);
 }
 
 ReceiveStatus LcmControllerEnd::receiveState(hw::tron1::RobotState& state,
                                              hw::tron1::ImuData& imu) noexcept {
   const ReceiveStatus s = impl_->in.poll();
-  if (s != ReceiveStatus::NothingYet) fromLcm(impl_->in.latest(), state, imu);
+  if (s != ReceiveStatus::NothingYet) stateFields(impl_->in.latest(), state, imu, FromLcm{});
   return s;
 }
 
