@@ -10,22 +10,30 @@
 //   tron1_sim_realtime [--duration S] [--speed MPS] [--nmpc-rate HZ] [--rti] [--port P]
 //                      [--role both|sim|controller] [--out DIR]
 //
-// --role both (default) forks: the child is the sim process, the parent the controller. With
-// --role sim and --role controller the two run in separate terminals (start the sim first).
+// --role both (default) forks: the child is the sim process, the parent the controller (--port 0
+// picks a free port). With --role sim and --role controller the two run in separate terminals
+// (start the sim first). The exit status is 0 when no WBC tick was on damping and the last
+// command the simulator received was the damping command.
 // --speed: forward speed commanded from 2 s to 2 s before the end (default 0: stand).
 // Prints the loop rates, deadline misses and latency percentiles next to the paper's rates,
 // and writes DIR/tron1_sim_realtime.csv and .png (controller side) and DIR/tron1_sim_truth.csv
 // (the simulator's true torso).
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <functional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "common/plot_csv.hpp"
@@ -76,9 +84,11 @@ Options parse(int argc, char** argv) {
       std::exit(2);
     }
   }
-  if (!(o.duration_s > 0.0) || o.port <= 0 || o.port > 65535 || !(o.nmpc_rate_hz > 0.0) ||
-      (o.role != "both" && o.role != "sim" && o.role != "controller")) {
-    std::fprintf(stderr, "bad option value (duration > 0, 0 < port < 65536, nmpc rate > 0)\n");
+  if (!(o.duration_s > 0.0) || o.port < 0 || o.port > 65535 || (o.port == 0 && o.role != "both") ||
+      !(o.nmpc_rate_hz > 0.0) || (o.role != "both" && o.role != "sim" && o.role != "controller")) {
+    std::fprintf(
+        stderr,
+        "bad option value (duration > 0, port 1-65535 or 0 with --role both, nmpc rate > 0)\n");
     std::exit(2);
   }
   return o;
@@ -152,7 +162,8 @@ int runSim(const Options& o) {
 }
 
 /// The controller process: adapter + estimator + controller + runner behind an LCM end.
-int runController(const Options& o) {
+/// `after_shutdown` runs once the damping command has been sent (ends the forked sim).
+int runController(const Options& o, const std::function<void()>& after_shutdown = {}) {
   if (!pedi::transport::waitForTcpListener("127.0.0.1", static_cast<std::uint16_t>(o.port), 10.0)) {
     std::fprintf(stderr, "[ctrl] no LCM hub on 127.0.0.1:%d (start the sim first)\n", o.port);
     return 1;
@@ -207,6 +218,7 @@ int runController(const Options& o) {
     }
   }
   runner.shutdown();
+  if (after_shutdown) after_shutdown();
   log.flush();
   if (!completed) std::printf("[ctrl] stopped by signal %d\n", pedi::runtime::shutdownSignal());
   runner.printReport(stdout);
@@ -222,8 +234,22 @@ int runController(const Options& o) {
 
 }  // namespace
 
+/// A TCP port on 127.0.0.1 that was free a moment ago (for --port 0).
+static int freeLoopbackPort() {
+  const int fd = socket(AF_INET, SOCK_STREAM, 0);
+  sockaddr_in sa{};
+  sa.sin_family = AF_INET;
+  sa.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t len = sizeof(sa);
+  const bool ok = fd >= 0 && bind(fd, reinterpret_cast<sockaddr*>(&sa), sizeof(sa)) == 0 &&
+                  getsockname(fd, reinterpret_cast<sockaddr*>(&sa), &len) == 0;
+  if (fd >= 0) close(fd);
+  return ok ? ntohs(sa.sin_port) : 7700;
+}
+
 int main(int argc, char** argv) {
-  const Options o = parse(argc, argv);
+  Options o = parse(argc, argv);
+  if (o.port == 0) o.port = freeLoopbackPort();
   if (o.role == "sim") return runSim(o);
   if (o.role == "controller") return runController(o);
   std::fflush(stdout);
@@ -237,8 +263,11 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     std::_Exit(sim_rc);
   }
-  const int rc = runController(o);
-  kill(child, SIGTERM);  // after the damping command: the sim reports and exits
+  // after the damping command: the sim reports and exits
+  const int rc = runController(o, [&] {
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));  // the damping reaches it
+    kill(child, SIGTERM);
+  });
   int status = 0;
   waitpid(child, &status, 0);
   const int sim_rc = WIFEXITED(status) ? WEXITSTATUS(status) : 1;

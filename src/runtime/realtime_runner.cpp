@@ -94,7 +94,7 @@ bool RealtimeRunner::runFor(double duration_s) {
       duration_s > 0.0 ? t_begin + static_cast<std::int64_t>(duration_s * 1e9) : INT64_MAX;
   bool stopped = false;
   for (;;) {
-    if (stop_ || (cfg_.handle_signals && shutdownRequested())) {
+    if (stop_.load(std::memory_order_relaxed) || (cfg_.handle_signals && shutdownRequested())) {
       stopped = true;
       break;
     }

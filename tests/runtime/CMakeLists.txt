@@ -8,3 +8,13 @@ if(TARGET pedipulation::sim)
 else()
   message(STATUS "tests/runtime: pedipulation::sim not built (MuJoCo missing), skipping test_realtime_sim")
 endif()
+
+# The two-process example (sim and controller over LCM tcpq on 127.0.0.1, a free port): the
+# robot is controlled for 3 s without a damping tick and the simulator's last command is the
+# damping one (its exit status).
+if(PEDI_BUILD_EXAMPLES AND TARGET pedipulation::sim AND TARGET pedipulation::lcm)
+  add_test(NAME example_tron1_sim_realtime
+           COMMAND $<TARGET_FILE:tron1_sim_realtime> --duration 3 --port 0
+                   --out ${CMAKE_CURRENT_BINARY_DIR}/tron1_sim_realtime)
+  set_tests_properties(example_tron1_sim_realtime PROPERTIES TIMEOUT 120)
+endif()

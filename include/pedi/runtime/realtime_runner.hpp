@@ -17,6 +17,7 @@
 // estimate, toRobotCmd, the SafetyGuard, publish. Before the first state the runner publishes the
 // damping command. No tick allocates or throws; a rejected estimate keeps the previous one, a stale
 // link trips the guard's watchdog (damping).
+#include <atomic>
 #include <cstdint>
 #include <cstdio>
 #include <string>
@@ -121,7 +122,7 @@ class RealtimeRunner {
   std::uint64_t origin_stamp_ = 0, last_stamp_ = 0;
   bool have_stamp_ = false;
   bool have_state_ = false, started_ = false, shut_down_ = false;
-  volatile bool stop_ = false;
+  std::atomic<bool> stop_{false};
   std::string policy_message_;
   RealtimeReport counts_;
 };
