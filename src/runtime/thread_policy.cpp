@@ -37,7 +37,20 @@ ThreadPolicyResult applyToCurrentThread(const ThreadPolicy& policy) {
   return r;
 }
 
+#if defined(__SANITIZE_ADDRESS__)
+#define PEDI_RUNTIME_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define PEDI_RUNTIME_ASAN 1
+#endif
+#endif
+
 bool lockMemory(std::string& message) {
+#ifdef PEDI_RUNTIME_ASAN
+  // AddressSanitizer reserves terabytes of shadow memory; MCL_FUTURE would try to lock them
+  message = "mlockall skipped under AddressSanitizer";
+  return false;
+#endif
   if (mlockall(MCL_CURRENT | MCL_FUTURE) == 0) {
     message = "memory locked (mlockall)";
     return true;

@@ -63,6 +63,7 @@ struct RealtimeRig {
     robot_sim = std::make_unique<sim::WallClockRobot>(*sim, *map, link.robotEnd());
     RealtimeConfig rt;
     rt.handle_signals = true;
+    rt.lock_memory = false;  // not the whole test process (the figures do not depend on it here)
     runner = std::make_unique<RealtimeRunner>(link.controllerEnd(), *map, *est, *ctrl, *guard, rt);
   }
   double height() {  // no allocation: sampled inside the counted run

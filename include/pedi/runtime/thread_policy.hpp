@@ -22,7 +22,7 @@ struct ThreadPolicyResult {
 ThreadPolicyResult applyToCurrentThread(const ThreadPolicy& policy);
 
 /// mlockall(MCL_CURRENT | MCL_FUTURE), so that no page fault stalls a tick; false (with the
-/// reason in `message`) when refused.
+/// reason in `message`) when refused, and skipped under AddressSanitizer.
 bool lockMemory(std::string& message);
 
 }  // namespace pedi::runtime
