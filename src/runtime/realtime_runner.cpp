@@ -88,6 +88,7 @@ void RealtimeRunner::start() {
 }
 
 bool RealtimeRunner::runFor(double duration_s) {
+  if (shut_down_) return false;  // the damping command was the last: nothing runs after it
   if (!started_) start();
   const std::int64_t t_begin = monotonicNowNs();
   const std::int64_t t_end =

@@ -81,8 +81,8 @@ class RealtimeRunner {
   /// was applied.
   void start();
   /// Runs the loops for duration_s wall seconds (<= 0: without limit) or until a shutdown
-  /// signal or requestStop(). May be called again to continue. Returns false when it ended on
-  /// a stop request.
+  /// signal or requestStop(). May be called again to continue (not after shutdown(): a runner
+  /// runs once). Returns false when it ended on a stop request or after shutdown().
   bool runFor(double duration_s);
   /// From any thread (or a signal handler through runtime::requestShutdown()).
   void requestStop() noexcept;
