@@ -1,16 +1,22 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# pedi_add_gtest(<name> SOURCES <files...> [LIBS <targets...>])
-# One executable per suite; each TEST() is registered with CTest individually.
+# pedi_add_gtest(<name> SOURCES <files...> [LIBS <targets...>] [PROPERTIES <name value>...])
+# One executable per suite; each TEST() is registered with CTest individually, with PROPERTIES
+# (e.g. RESOURCE_LOCK) on each.
 function(pedi_add_gtest name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS;PROPERTIES" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE pedipulation::pedipulation GTest::gtest GTest::gtest_main
                                         ${ARG_LIBS})
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   target_compile_definitions(${name} PRIVATE PEDI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
+  if(ARG_PROPERTIES)
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST
+                         PROPERTIES ${ARG_PROPERTIES})
+  else()
+    gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 DISCOVERY_MODE PRE_TEST)
+  endif()
 endfunction()
 
 # Heap-allocation counter for the "no allocation in the control loop" tests.

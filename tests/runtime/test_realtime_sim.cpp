@@ -60,7 +60,9 @@ struct RealtimeRig {
     // the state comes at 1 kHz on another thread: tolerate a few late ones before damping
     safety.max_stale_cycles = 20;
     guard = std::make_unique<hw::tron1::SafetyGuard>(robot, *map, safety);
-    robot_sim = std::make_unique<sim::WallClockRobot>(*sim, *map, link.robotEnd());
+    sim::WallClockRobotConfig rc;
+    rc.policy = {75, -1};  // real time where permitted, like the robot's own computer
+    robot_sim = std::make_unique<sim::WallClockRobot>(*sim, *map, link.robotEnd(), rc);
     RealtimeConfig rt;
     rt.handle_signals = true;
     rt.lock_memory = false;  // not the whole test process (the figures do not depend on it here)
