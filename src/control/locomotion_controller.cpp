@@ -34,29 +34,45 @@ LocomotionController::LocomotionController(const rbd::RobotModel& robot, const T
       params_(params),
       cfg_(config),
       mapping_(robot, params, config.wbc),
-      mapping_hold_(robot, params, config.wbc) {
-  if (cfg_.nmpc.model != NmpcModel::Trb)
-    throw std::invalid_argument("LocomotionController: the NMPC model must be Trb");
+      mapping_hold_(robot, params, config.wbc),
+      tracker_([&] {
+        ObjectTrackerConfig c = config.object_tracker;
+        c.axis_W = params.object_axis_W;
+        return c;
+      }()) {
+  if (cfg_.nmpc.model != NmpcModel::Trb && cfg_.nmpc.model != NmpcModel::Trbo1d)
+    throw std::invalid_argument("LocomotionController: the NMPC model must be Trb or Trbo1d");
   if (!(cfg_.nmpc_rate_hz > 0.0) || !std::isfinite(cfg_.nmpc_rate_hz))
     throw std::invalid_argument("LocomotionController: nmpc_rate_hz must be positive");
   if (!(cfg_.support_shift_time_s > 0.0) || !std::isfinite(cfg_.support_shift_time_s) ||
       !(cfg_.support_hold_time_s >= 0.0) || !std::isfinite(cfg_.support_hold_time_s))
     throw std::invalid_argument("LocomotionController: support_shift_time_s must be positive");
+  for (int i = 0; i < 2; ++i) {
+    const ContactMode m = cfg_.initial_wheel_modes[static_cast<std::size_t>(i)];
+    if (m == ContactMode::Swing)
+      throw std::invalid_argument("LocomotionController: a wheel cannot start in swing");
+    stance_mode_[static_cast<std::size_t>(i)] = m;
+    stance_height_m_[static_cast<std::size_t>(i)] =
+        m == ContactMode::Object ? cfg_.nmpc.limits.object_top_height : 0.0;
+  }
   nmpc_ = std::make_unique<Nmpc>(params_, cfg_.nmpc);
   wbc_ = std::make_unique<Wbc>(robot, cfg_.wbc);
   ref_ = nmpc_->makeReference();
   schedule_ = ContactSchedule::ground(cfg_.nmpc.horizon);
   x0_ = Eigen::VectorXd::Zero(nmpc_->nx());
-  x_hold_ = Eigen::VectorXd::Zero(nmpc_->nx());
+  x_hold_ = Eigen::VectorXd::Zero(trb::kNx);
+  x_trb_ = Eigen::VectorXd::Zero(trb::kNx);
   shift_.assign(static_cast<std::size_t>(cfg_.nmpc.horizon + 1),
                 Eigen::Matrix<double, 9, 1>::Zero());
   TrbPlan empty;
   empty.resize(cfg_.nmpc.horizon, nmpc_->nx(), nmpc_->nu());
+  empty.object_axis_W = params_.object_axis_W;
   plans_ = std::make_unique<TripleBuffer<TrbPlan>>(empty);
   PlannerInput in;
   in.state.q = Eigen::VectorXd::Zero(robot.nq());
   in.state.v = Eigen::VectorXd::Zero(robot.nv());
   inputs_ = std::make_unique<TripleBuffer<PlannerInput>>(in);
+  trajectories_ = std::make_unique<TripleBuffer<NmpcTrajectory>>();
 }
 
 LocomotionController::~LocomotionController() { stopPlannerThread(); }
@@ -64,6 +80,8 @@ LocomotionController::~LocomotionController() { stopPlannerThread(); }
 void LocomotionController::buildReference(double t, const LocomotionCommand& cmd) {
   const int N = cfg_.nmpc.horizon, nq = nmpc_->nx() / 2;
   const double dt = cfg_.nmpc.dt;
+  trajectories_->fetch();
+  if (trajectories_->front().sample(t, dt, ref_, schedule_)) return;
   // false only for a non-finite x0_, which solve() then reports (InvalidState, fallback).
   (void)nmpc_->fillVelocityReference(x0_, cmd.forward_speed_mps, cmd.yaw_rate_radps, ref_);
   const StepCommand& st = cmd.step;
@@ -142,6 +160,7 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
     xr[trb::kTorsoEuler + 1] += cmd.torso_pitch_offset_rad;
     if (k < N) {
       schedule_[k].wheel = mode;
+      schedule_[k].object = ObjectMode::Stick;
       Eigen::VectorXd& ur = ref_.u[k];
       for (int i = 0; i < 2; ++i)
         if (mode[i] == ContactMode::Swing) ur.segment<3>(trb::grf(i)).setZero();
@@ -157,9 +176,21 @@ void LocomotionController::buildReference(double t, const LocomotionCommand& cmd
   }
 }
 
-void LocomotionController::plan(double t, const WbcState& state, const LocomotionCommand& cmd) {
+void LocomotionController::plan(double t, const WbcState& state, const LocomotionCommand& cmd,
+                                const ObjectState& object) {
   const NmpcSolution* sol = nullptr;
-  if (!mapping_.map(state, x0_)) {
+  bool mapped = mapping_.map(state, x_trb_);
+  if (mapped && plansObject()) {
+    // TRBO-1D: [q_trb, s_o, qdot_trb, sdot_o]; without an object estimate the state is invalid.
+    x0_.head<trb::kNq>() = x_trb_.head<trb::kNq>();
+    x0_[trbo1d::kObjectPos] = object.s_m;
+    x0_.segment<trb::kNq>(trbo1d::kVel) = x_trb_.tail<trb::kNq>();
+    x0_[trbo1d::kVel + trbo1d::kObjectPos] = object.sdot_mps;
+    mapped = object.valid;
+  } else if (mapped) {
+    x0_ = x_trb_;
+  }
+  if (!mapped) {
     // An invalid state: the NMPC reports it and the previous plan stays.
     sol = &nmpc_->solve(x0_.setConstant(NAN), ref_, schedule_);
   } else {
@@ -181,8 +212,31 @@ void LocomotionController::plan(double t, const WbcState& state, const Locomotio
   last_solve_time_s_.store(sol->stats.solve_time_s, std::memory_order_relaxed);
 }
 
+LocomotionController::ObjectState LocomotionController::objectState() const {
+  return ObjectState{tracker_.valid(), tracker_.position(), tracker_.velocity()};
+}
+
+void LocomotionController::setObjectPose(double t, const Eigen::Vector3d& p_object_W) {
+  tracker_.update(t, p_object_W);
+}
+
+bool LocomotionController::setTrajectory(const NmpcTrajectory& trajectory) {
+  if (*trajectory.check(nmpc_->nx(), nmpc_->nu()) != '\0') return false;
+  for (const StageMode& m : trajectory.modes)
+    if (nmpc_->checkSchedule(ContactSchedule(cfg_.nmpc.horizon, m)) != NmpcStatus::Solved)
+      return false;
+  trajectories_->back() = trajectory;
+  trajectories_->publish();
+  return true;
+}
+
+void LocomotionController::clearTrajectory() {
+  trajectories_->back() = NmpcTrajectory{};
+  trajectories_->publish();
+}
+
 const NmpcSolution& LocomotionController::solveNmpc(double t, const WbcState& state) {
-  plan(t, state, cmd_);
+  plan(t, state, cmd_, objectState());
   return nmpc_->solution();
 }
 
@@ -220,6 +274,12 @@ const WbcCommand& LocomotionController::computeTorques(double t, const WbcState&
   if (p.valid) {
     if (p.remaining(t) < 0.0) ++stats_.plan_expired_ticks;
     wbcReferenceFromPlan(p, t, wbc_ref_);
+    if (plansObject() && tracker_.valid()) {
+      // A wheel on the object rolls on its measured, not its planned, motion.
+      for (WbcWheelReference& w : wbc_ref_.wheels)
+        if (w.mode == ContactMode::Object)
+          w.surface_velocity = tracker_.velocity() * params_.object_axis_W;
+    }
   } else {
     ++stats_.no_plan_ticks;
     holdPose(state);
@@ -253,6 +313,7 @@ void LocomotionController::postState(double t, const WbcState& state) {
   in.state.q = state.q;
   in.state.v = state.v;
   in.command = cmd_;
+  in.object = objectState();
   inputs_->publish();
 }
 
@@ -263,7 +324,7 @@ void LocomotionController::plannerLoop() {
       continue;
     }
     const PlannerInput& in = inputs_->front();
-    plan(in.t, in.state, in.command);
+    plan(in.t, in.state, in.command, in.object);
     if (pending_ok_) plans_->publish();
     pending_ok_ = false;
   }

@@ -74,6 +74,15 @@ void wbcReferenceFromPlan(const TrbPlan& plan, double t, WbcReference& ref) {
     w.force = u.segment<3>(trb::grf(i));
     w.mode = plan.modes[k].wheel[static_cast<std::size_t>(i)];
     w.track_position = true;
+    w.surface_velocity.setZero();
+    w.surface_acceleration.setZero();
+    if (nq == trbo1d::kNq && w.mode == ContactMode::Object) {
+      const int so = nq + trbo1d::kObjectPos;
+      const double a_o = past_end ? 0.0 : (xb[so] - xa[so]) / plan.dt_s;
+      const double v_o = past_end ? xb[so] : xa[so] + tau * a_o;
+      w.surface_velocity = v_o * plan.object_axis_W;
+      w.surface_acceleration = a_o * plan.object_axis_W;
+    }
   }
 }
 

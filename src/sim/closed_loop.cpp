@@ -18,8 +18,11 @@ double since(Clock::time_point t0) {
 ClosedLoopRunner::ClosedLoopRunner(MujocoSim& sim, LocomotionController& controller,
                                    const ClosedLoopConfig& config)
     : sim_(sim), ctrl_(controller), cfg_(config) {
-  if (!(cfg_.state_rate_hz > 0.0) || !(cfg_.wbc_rate_hz > 0.0) || !(cfg_.nmpc_delay_s >= 0.0))
-    throw std::invalid_argument("ClosedLoopRunner: rates must be positive, the delay >= 0");
+  if (!(cfg_.state_rate_hz > 0.0) || !(cfg_.wbc_rate_hz > 0.0) || !(cfg_.nmpc_delay_s >= 0.0) ||
+      !(cfg_.object_rate_hz > 0.0) || !(cfg_.object_position_noise_std_m >= 0.0))
+    throw std::invalid_argument(
+        "ClosedLoopRunner: rates must be positive, the delay and the noise >= 0");
+  if (!cfg_.object_body.empty()) (void)sim.bodyState(cfg_.object_body);  // throws if absent
   const int nj = sim.numJoints();
   state_.q = Eigen::VectorXd::Zero(7 + nj);
   state_.v = Eigen::VectorXd::Zero(6 + nj);
@@ -39,8 +42,9 @@ ClosedLoopRunner::~ClosedLoopRunner() {
 
 void ClosedLoopRunner::restart() {
   t_start_ = sim_.time();
-  state_ticks_ = wbc_ticks_ = nmpc_ticks_ = 0;
-  next_state_ = next_wbc_ = next_nmpc_ = t_start_;
+  state_ticks_ = wbc_ticks_ = nmpc_ticks_ = object_ticks_ = 0;
+  next_state_ = next_wbc_ = next_nmpc_ = next_object_ = t_start_;
+  object_rng_.seed(cfg_.object_noise_seed);
   activate_at_ = -1.0;
   sim_.trueState(state_.q, state_.v);
   if (estimator_) estimator_->reset(state_.q.head<3>(), state_.v.head<3>());
@@ -68,6 +72,16 @@ void ClosedLoopRunner::step() {
     }
     timing_.state_s += since(t0);
     next_state_ = t_start_ + static_cast<double>(++state_ticks_) / cfg_.state_rate_hz;
+  }
+  if (!cfg_.object_body.empty() && t >= next_object_ - half) {
+    const auto t0 = Clock::now();
+    Eigen::Vector3d p = sim_.bodyState(cfg_.object_body).position_W;
+    if (cfg_.object_position_noise_std_m > 0.0)
+      for (int a = 0; a < 3; ++a)
+        p[a] += cfg_.object_position_noise_std_m * object_noise_(object_rng_);
+    ctrl_.setObjectPose(t, p);
+    timing_.state_s += since(t0);
+    next_object_ = t_start_ + static_cast<double>(++object_ticks_) / cfg_.object_rate_hz;
   }
   if (activate_at_ >= 0.0 && t >= activate_at_ - half) {
     ctrl_.activatePlan();

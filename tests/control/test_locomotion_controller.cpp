@@ -3,6 +3,7 @@
 // schedule of a step is built from the command's times.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <thread>
@@ -138,11 +139,113 @@ TEST(LocomotionController, RejectsBadConfigurations) {
   cfg.nmpc_rate_hz = 0.0;
   EXPECT_THROW(LocomotionController(f.robot, f.params, cfg), std::invalid_argument);
   cfg = LocomotionConfig::tron1();
-  cfg.nmpc.model = NmpcModel::Trbo1d;
+  cfg.initial_wheel_modes[0] = ContactMode::Swing;
   EXPECT_THROW(LocomotionController(f.robot, f.params, cfg), std::invalid_argument);
   cfg = LocomotionConfig::tron1();
   cfg.support_shift_time_s = -1.0;
   EXPECT_THROW(LocomotionController(f.robot, f.params, cfg), std::invalid_argument);
+}
+
+}  // namespace
+}  // namespace pedi
+
+namespace pedi {
+namespace {
+
+// The TRBO-1D mode: both wheels on a board along x_W, its position fed as motion capture would.
+struct ObjectFixture : Fixture {
+  ObjectFixture() {
+    params.object_mass_kg = 4.0;
+    params.wheel_on_object = {true, true};
+    params.object_axis_W = Eigen::Vector3d::UnitX();
+    cfg.nmpc.model = NmpcModel::Trbo1d;
+    cfg.initial_wheel_modes = {ContactMode::Object, ContactMode::Object};
+  }
+  LocomotionConfig cfg = LocomotionConfig::tron1();
+};
+
+NmpcTrajectory constantTrajectory(const LocomotionController& ctrl, double t0, int K, double dt,
+                                  double s_o) {
+  NmpcTrajectory tr;
+  Eigen::VectorXd x = ctrl.nmpc().stanceState(), u = ctrl.nmpc().stanceInput();
+  x[trbo1d::kObjectPos] = s_o;
+  for (int k = 0; k <= K; ++k) {
+    tr.t.push_back(t0 + k * dt);
+    tr.x.push_back(x);
+  }
+  StageMode m;
+  m.wheel = {ContactMode::Object, ContactMode::Object};
+  tr.u.assign(K, u);
+  tr.modes.assign(K, m);
+  tr.modes[K / 2].object = ObjectMode::Slip;
+  return tr;
+}
+
+TEST(LocomotionControllerTrbo1d, ObjectStateComesFromThePoseStream) {
+  ObjectFixture f;
+  LocomotionController ctrl(f.robot, f.params, f.cfg);
+  EXPECT_TRUE(ctrl.plansObject());
+  ctrl.solveNmpc(0.0, f.state);  // no sample yet
+  EXPECT_EQ(ctrl.nmpc().solution().status, NmpcStatus::InvalidState);
+  ctrl.setObjectPose(0.000, Eigen::Vector3d(0.10, 0.3, 0.015));
+  ctrl.setObjectPose(0.004, Eigen::Vector3d(0.10, 0.3, 0.015));
+  ctrl.solveNmpc(0.01, f.state);
+  ASSERT_TRUE(ctrl.nmpc().solution().ok()) << ctrl.nmpc().solution().message;
+  EXPECT_DOUBLE_EQ(ctrl.lastTrbState()[trbo1d::kObjectPos], 0.10);
+  EXPECT_DOUBLE_EQ(ctrl.lastTrbState()[trbo1d::kVel + trbo1d::kObjectPos], 0.0);
+  for (int k = 0; k < ctrl.nmpcSchedule().size(); ++k)
+    EXPECT_EQ(ctrl.nmpcSchedule()[k].wheel[0], ContactMode::Object);
+}
+
+TEST(LocomotionControllerTrbo1d, TrajectoryBecomesTheReferenceAndSchedule) {
+  ObjectFixture f;
+  LocomotionController ctrl(f.robot, f.params, f.cfg);
+  const NmpcTrajectory tr = constantTrajectory(ctrl, 0.0, 30, 0.02, 0.25);
+  ASSERT_TRUE(ctrl.setTrajectory(tr));
+  ctrl.setObjectPose(0.0, Eigen::Vector3d(0.2, 0, 0));
+  ctrl.setObjectPose(0.004, Eigen::Vector3d(0.2, 0, 0));
+  ctrl.solveNmpc(0.05, f.state);
+  const NmpcReference& ref = ctrl.nmpcReference();
+  const double dt = ctrl.config().nmpc.dt;
+  for (int j = 0; j < ctrl.nmpcSchedule().size(); ++j) {
+    const double tj = 0.05 + j * dt;
+    const int k = std::min(29, static_cast<int>(std::floor(tj / 0.02 + 1e-9)));
+    EXPECT_EQ(ctrl.nmpcSchedule()[j].object, tr.modes[k].object) << j;
+    EXPECT_NEAR(ref.x[j][trbo1d::kObjectPos], 0.25, 1e-12);
+  }
+  // Bad trajectories are refused: wrong state size, slip with no wheel on the object.
+  NmpcTrajectory bad = tr;
+  bad.x[3].resize(28);
+  EXPECT_FALSE(ctrl.setTrajectory(bad));
+  bad = tr;
+  bad.modes[2].wheel = {ContactMode::Ground, ContactMode::Swing};
+  bad.modes[2].object = ObjectMode::Slip;
+  EXPECT_FALSE(ctrl.setTrajectory(bad));
+  // The TRB controller refuses TRBO-1D states.
+  LocomotionController trb(f.robot, f.params);
+  EXPECT_FALSE(trb.setTrajectory(tr));
+}
+
+TEST(LocomotionControllerTrbo1d, TicksWithATrajectoryDoNotAllocate) {
+  if (!test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
+  ObjectFixture f;
+  LocomotionController ctrl(f.robot, f.params, f.cfg);
+  ASSERT_TRUE(ctrl.setTrajectory(constantTrajectory(ctrl, 0.0, 40, 0.02, 0.0)));
+  ctrl.setObjectPose(0.0, Eigen::Vector3d::Zero());
+  ctrl.setObjectPose(0.004, Eigen::Vector3d::Zero());
+  ctrl.solveNmpc(0.0, f.state);
+  ctrl.activatePlan();
+  ctrl.computeTorques(0.0, f.state);
+  test::AllocationCounter counter;
+  for (int k = 1; k <= 20; ++k) {
+    const double t = 0.01 * k;
+    ctrl.setObjectPose(t, Eigen::Vector3d(0.001 * k, 0, 0));
+    ctrl.solveNmpc(t, f.state);
+    ctrl.activatePlan();
+    for (int i = 0; i < 8; ++i) ctrl.computeTorques(t + i * 0.00125, f.state);
+  }
+  EXPECT_EQ(counter.count(), 0u);
+  EXPECT_EQ(ctrl.stats().wbc_failures, 0);
 }
 
 }  // namespace

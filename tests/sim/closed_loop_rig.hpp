@@ -22,13 +22,19 @@ struct ClosedLoopRig {
   std::unique_ptr<LocomotionController> ctrl;
   std::unique_ptr<sim::ClosedLoopRunner> loop;
   Eigen::VectorXd q, v;  ///< the true state after the last step
+  /// The robot starts this much higher (standing on an object of this height), after
+  /// place_objects (optional) has put the scene's free bodies where they start.
+  double stand_height_m = 0.0;
+  std::function<void(sim::MujocoSim&)> place_objects;
 
   /// The robot standing in `scene` (joints at 0, wheels on the ground), with base velocity v0
   /// (empty: at rest); cfg, sim_cfg and loop_cfg as set before the call.
   void start(const std::string& scene = "scene_flat.xml", const Eigen::VectorXd& v0 = {}) {
     sim = std::make_unique<sim::MujocoSim>(sim::sceneFile(scene), robot, sim_cfg);
-    const Eigen::VectorXd q0 =
+    Eigen::VectorXd q0 =
         sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m);
+    q0[2] += stand_height_m;
+    if (place_objects) place_objects(*sim);
     sim->reset(q0, v0.size() ? v0 : Eigen::VectorXd::Zero(robot.nv()));
     ctrl = std::make_unique<LocomotionController>(robot, params, cfg);
     loop = std::make_unique<sim::ClosedLoopRunner>(*sim, *ctrl, loop_cfg);

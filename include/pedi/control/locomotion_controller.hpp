@@ -1,5 +1,6 @@
 #pragma once
-// The locomotion controller: NMPC (TRB) on top, WBC on the full model below (docs/control.md).
+// The locomotion controller: NMPC (TRB or TRBO-1D) on top, WBC on the full model below
+// (docs/control.md).
 //
 //   pedi::LocomotionController ctrl(robot, pedi::TrbParams::tron1(), pedi::LocomotionConfig{});
 //   ctrl.setCommand(cmd);                         // forward speed, yaw rate, height, pitch, a step
@@ -10,6 +11,12 @@
 //
 // Or with the planner on its own thread: startPlannerThread(), then per tick postState() at the
 // NMPC rate and computeTorques(); the latest plan is picked up without locks.
+//
+// With NmpcModel::Trbo1d the NMPC also plans the object's 1-D motion along
+// TrbParams::object_axis_W: setObjectPose() feeds the object's measured position (a motion-capture
+// stream), setTrajectory() a time-indexed reference whose stage modes say which wheels stand on
+// the object and when it sticks or slides (a lifted motion plan; without one the velocity
+// command holds the object where it is).
 //
 // No per-tick call allocates or throws. Failures fall back as documented in docs/control.md:
 // an NMPC failure keeps the previous plan (still time-indexed), a WBC failure commands joint
@@ -24,8 +31,10 @@
 #include "pedi/control/trb_plan.hpp"
 #include "pedi/control/trb_state_mapping.hpp"
 #include "pedi/control/triple_buffer.hpp"
+#include "pedi/estimation/object_tracker.hpp"
 #include "pedi/model/trb_params.hpp"
 #include "pedi/nmpc/nmpc.hpp"
+#include "pedi/nmpc/nmpc_trajectory.hpp"
 #include "pedi/rbd/robot_model.hpp"
 #include "pedi/wbc/wbc.hpp"
 
@@ -61,6 +70,12 @@ struct LocomotionConfig {
   double support_shift_time_s = 1.2;
   /// The COM stays over the stance wheel this long before lift-off and after touchdown [s].
   double support_hold_time_s = 0.3;
+  /// What each wheel stands on at the start ([0] left): Object puts it on the object's top
+  /// (NmpcLimits::object_top_height) in the velocity command's schedule until a step moves it.
+  std::array<ContactMode, 2> initial_wheel_modes{ContactMode::Ground, ContactMode::Ground};
+  /// TRBO-1D: the filter of the object's position samples (its axis is overwritten by
+  /// TrbParams::object_axis_W).
+  ObjectTrackerConfig object_tracker;
 
   /// Tron1 defaults: TRB NMPC warm-started without shifting (it runs faster than its dt),
   /// at most 20 iterations per solve.
@@ -81,7 +96,8 @@ struct LocomotionStats {
 
 class LocomotionController {
  public:
-  /// Throws std::invalid_argument for an invalid configuration (construction only).
+  /// Throws std::invalid_argument for an invalid configuration (construction only). The NMPC
+  /// model (config.nmpc.model) is Trb or Trbo1d.
   LocomotionController(const rbd::RobotModel& robot, const TrbParams& params,
                        const LocomotionConfig& config = LocomotionConfig::tron1());
   ~LocomotionController();
@@ -90,6 +106,24 @@ class LocomotionController {
 
   void setCommand(const LocomotionCommand& command) { cmd_ = command; }
   const LocomotionCommand& command() const { return cmd_; }
+  /// True with the TRBO-1D NMPC (object state in the plan).
+  bool plansObject() const { return cfg_.nmpc.model == NmpcModel::Trbo1d; }
+
+  /// TRBO-1D: one sample of the object's position (W) at time t, e.g. the motion-capture stream.
+  /// Until two samples have arrived the NMPC reports InvalidState and the controller holds its
+  /// fallback. No allocation.
+  void setObjectPose(double t, const Eigen::Vector3d& p_object_W);
+  const ObjectTracker& objectTracker() const { return tracker_; }
+
+  /// A time-indexed NMPC reference (states of the NMPC's model; Trbo1d: its stage modes carry
+  /// the wheels' contact and the object's stick / slip): while set, it replaces the velocity
+  /// command's reference and schedule. Returns false (nothing changed) when
+  /// NmpcTrajectory::check fails or a stage mode is one the NMPC rejects. Copies the
+  /// trajectory (allocates only when it is longer than any before); the planner side picks it
+  /// up at its next solve, so it may be called while the planner thread runs.
+  bool setTrajectory(const NmpcTrajectory& trajectory);
+  /// Back to the velocity command.
+  void clearTrajectory();
   const LocomotionConfig& config() const { return cfg_; }
   const rbd::RobotModel& robot() const { return robot_; }
 
@@ -122,12 +156,19 @@ class LocomotionController {
   const Eigen::VectorXd& lastTrbState() const { return x0_; }
 
  private:
+  struct ObjectState {
+    bool valid = false;
+    double s_m = 0.0, sdot_mps = 0.0;
+  };
   struct PlannerInput {
     double t = 0.0;
     WbcState state;
     LocomotionCommand command;
+    ObjectState object;
   };
-  void plan(double t, const WbcState& state, const LocomotionCommand& cmd);
+  void plan(double t, const WbcState& state, const LocomotionCommand& cmd,
+            const ObjectState& object);
+  ObjectState objectState() const;
   void buildReference(double t, const LocomotionCommand& cmd);
   void plannerLoop();
   void holdPose(const WbcState& state);
@@ -143,10 +184,13 @@ class LocomotionController {
   NmpcReference ref_;
   ContactSchedule schedule_;
   Eigen::VectorXd x0_, x_hold_;
+  Eigen::VectorXd x_trb_;  ///< the mapped TRB state (TRBO-1D: before the object is inserted)
+  ObjectTracker tracker_;  ///< WBC side (fed by setObjectPose)
   /// Per reference stage: what buildReference added to the torso and wheel positions.
   std::vector<Eigen::Matrix<double, 9, 1>> shift_;
-  std::unique_ptr<TripleBuffer<TrbPlan>> plans_;        ///< planner -> WBC
-  std::unique_ptr<TripleBuffer<PlannerInput>> inputs_;  ///< WBC tick -> planner thread
+  std::unique_ptr<TripleBuffer<TrbPlan>> plans_;                ///< planner -> WBC
+  std::unique_ptr<TripleBuffer<PlannerInput>> inputs_;          ///< WBC tick -> planner thread
+  std::unique_ptr<TripleBuffer<NmpcTrajectory>> trajectories_;  ///< caller -> planner
   bool pending_ok_ = false;
   // Where each wheel stands outside a step: lateral offset from its nominal stance position
   // (heading-frame y), height of its surface, and its mode (planner side only).

@@ -19,6 +19,9 @@ struct TrbPlan {
   std::vector<StageMode> modes;    ///< N stage modes
   /// TRB torso position minus the WBC's tracked torso point when the plan was made (W).
   Eigen::Vector3d torso_point_offset_W = Eigen::Vector3d::Zero();
+  /// TRBO-1D plans: the object's slide axis e_o (W); a wheel on the object gets the object's
+  /// planned velocity and acceleration as its surface motion.
+  Eigen::Vector3d object_axis_W = Eigen::Vector3d::UnitY();
   bool valid = false;
 
   /// Allocates for horizon N and state/input sizes nx, nu.
@@ -32,8 +35,9 @@ struct TrbPlan {
 };
 
 /// Evaluates the plan at time t (clamped to the plan's span) into the WBC reference: torso pose,
-/// twist and feed-forward accelerations, wheel centres, contact forces and modes. The wheel
-/// contact heights are left as they are in `ref`. No allocation.
+/// twist and feed-forward accelerations, wheel centres, contact forces and modes, and (TRBO-1D)
+/// the surface motion under a wheel on the object. The wheel contact heights are left as they
+/// are in `ref`. No allocation.
 void wbcReferenceFromPlan(const TrbPlan& plan, double t, WbcReference& ref);
 
 }  // namespace pedi

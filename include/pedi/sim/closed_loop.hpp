@@ -3,6 +3,7 @@
 // simulated time (docs/simulation.md):
 //
 //   physics every physics_dt (0.25 ms)   state at 1 kHz   WBC at 800 Hz   NMPC at its rate
+//   object pose at 250 Hz (when an object body is named: the motion-capture stream)
 //
 // A loop is due at the first physics step at or after its next tick (k / rate), so every rate
 // holds on average, also one (175 Hz) whose period is not a multiple of the physics step. An
@@ -13,6 +14,7 @@
 #include <chrono>
 #include <functional>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -36,11 +38,18 @@ struct ClosedLoopConfig {
   /// starts at the true base position and velocity at restart() (its odometry origin).
   bool use_estimator = false;
   StateEstimatorConfig estimator;
+  /// The object-pose stream (the paper's motion capture): the position of this free body of the
+  /// scene goes to LocomotionController::setObjectPose at object_rate_hz, with Gaussian noise
+  /// per axis. Empty: no stream.
+  std::string object_body;
+  double object_rate_hz = 250.0;
+  double object_position_noise_std_m = 0.0;
+  std::uint32_t object_noise_seed = 7;
 };
 
 /// Where the time of a run went (wall seconds).
 struct ClosedLoopTiming {
-  double physics_s = 0.0, state_s = 0.0, wbc_s = 0.0, nmpc_s = 0.0;
+  double physics_s = 0.0, state_s = 0.0, wbc_s = 0.0, nmpc_s = 0.0;  ///< object stream: state_s
   double total() const { return physics_s + state_s + wbc_s + nmpc_s; }
 };
 
@@ -81,9 +90,11 @@ class ClosedLoopRunner {
   std::unique_ptr<StateEstimator> estimator_;
   EstimatorInput est_in_;
   JointCommand joint_cmd_;
-  double next_state_ = 0.0, next_wbc_ = 0.0, next_nmpc_ = 0.0;
+  double next_state_ = 0.0, next_wbc_ = 0.0, next_nmpc_ = 0.0, next_object_ = 0.0;
   double activate_at_ = -1.0;  ///< when the pending NMPC plan reaches the WBC (< 0: none)
-  long state_ticks_ = 0, wbc_ticks_ = 0, nmpc_ticks_ = 0;
+  long state_ticks_ = 0, wbc_ticks_ = 0, nmpc_ticks_ = 0, object_ticks_ = 0;
+  std::mt19937 object_rng_;
+  std::normal_distribution<double> object_noise_{0.0, 1.0};
   double t_start_ = 0.0;
   ClosedLoopTiming timing_;
   std::chrono::steady_clock::time_point wall_start_;
