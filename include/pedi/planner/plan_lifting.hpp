@@ -1,0 +1,52 @@
+#pragma once
+// A scooting plan (sagittal TRBO, both wheels lumped) lifted to a TRB / TRBO-1D NMPC reference
+// and contact schedule (docs/planner.md, "Lifting to the NMPC"), and the inverse map of a
+// TRBO-1D state onto the planner's sagittal state (to re-plan from the measured state).
+//
+//   pedi::SagittalFrame frame{origin_W, yaw};                // where the plan's x-z plane lies
+//   pedi::NmpcTrajectory ref;
+//   if (pedi::liftScootingPlan(plan, problem, frame, pedi::NmpcModel::Trbo1d, t0, ref).empty())
+//     controller.setTrajectory(ref);
+//
+// The planar model is the 3D model restricted to a laterally symmetric motion, so the lift
+// splits every lumped quantity evenly between the two legs: leg forces, wheel torques and
+// contact forces are halved, both wheels move like the lumped wheel, each at its stance
+// lateral offset (from trbStandingState), roll and yaw rate are zero.
+#include <Eigen/Core>
+#include <string>
+
+#include "pedi/nmpc/nmpc_config.hpp"
+#include "pedi/nmpc/nmpc_trajectory.hpp"
+#include "pedi/planner/scooting_plan.hpp"
+#include "pedi/planner/scooting_problem.hpp"
+
+namespace pedi {
+
+/// The plan's sagittal plane in the world: its x axis is the heading (cos yaw, sin yaw, 0)
+/// through origin_W, its z axis the world's z; the plan's (x, z) = (0, 0) is origin_W. The
+/// torso moves in the vertical plane through origin_W along the heading.
+struct SagittalFrame {
+  Eigen::Vector3d origin_W = Eigen::Vector3d::Zero();
+  double yaw_rad = 0.0;
+
+  Eigen::Vector3d heading() const;  ///< plan x in W
+  Eigen::Vector3d lateral() const;  ///< left, in W
+};
+
+/// Lifts `plan` (solved from `problem`) into `out`, its knot times shifted by t0_s. TRBO-1D:
+/// s_o = e_o . origin_W + x_o, and the heading must be the slide axis
+/// (problem.params.object_axis_W); wheels on the object are ContactMode::Object, off it Swing;
+/// the object's stick / slip and slide direction per interval from the plan and its phases.
+/// TRB: the same without the object (the board's motion is then not planned).
+/// Returns an empty string, or why nothing was lifted (plan not solved, sizes, axis).
+std::string liftScootingPlan(const ScootingPlan& plan, const ScootingProblem& problem,
+                             const SagittalFrame& frame, NmpcModel model, double t0_s,
+                             NmpcTrajectory& out);
+
+/// The planner's sagittal state of a TRBO-1D state x (size trbo1d::kNx) seen in `frame`: torso
+/// position, pitch and rates in the plane, the wheels' mean position, spin angle and rates,
+/// x_o = s_o - e_o . origin_W (e_o the heading).
+Eigen::Matrix<double, 14, 1> sagittalStateOf(const Eigen::Ref<const Eigen::VectorXd>& x_trbo1d,
+                                             const SagittalFrame& frame);
+
+}  // namespace pedi
