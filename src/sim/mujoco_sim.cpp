@@ -269,6 +269,28 @@ double MujocoSim::normalContactForce(const std::string& geom) const {
   return total;
 }
 
+Eigen::Vector3d MujocoSim::contactForce(const std::string& on, const std::string& from) const {
+  const int a = mj_name2id(m_, mjOBJ_GEOM, on.c_str()),
+            b = mj_name2id(m_, mjOBJ_GEOM, from.c_str());
+  if (a < 0 || b < 0)
+    throw std::invalid_argument("MujocoSim: no geom '" + (a < 0 ? on : from) + "'");
+  Eigen::Vector3d total = Eigen::Vector3d::Zero();
+  mjtNum f[6];
+  for (int i = 0; i < d_->ncon; ++i) {
+    const mjContact& c = d_->contact[i];
+    const bool ab = c.geom1 == a && c.geom2 == b, ba = c.geom1 == b && c.geom2 == a;
+    if (!ab && !ba) continue;
+    mj_contactForce(m_, d_, i, f);
+    // f is in the contact frame (rows of c.frame: normal from geom1 to geom2, then the two
+    // tangents) and acts on geom2; geom1 gets the opposite.
+    Eigen::Vector3d fw = Eigen::Vector3d::Zero();
+    for (int r = 0; r < 3; ++r)
+      fw += f[r] * Eigen::Vector3d(c.frame[3 * r], c.frame[3 * r + 1], c.frame[3 * r + 2]);
+    total += ba ? fw : -fw;
+  }
+  return total;
+}
+
 }  // namespace pedi::sim
 
 namespace pedi::sim {

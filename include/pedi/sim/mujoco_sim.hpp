@@ -132,6 +132,9 @@ class MujocoSim {
   void setBodyPosition(const std::string& body, const Eigen::Vector3d& position_W);
   /// Sum of the normal contact forces on a geom's contacts [N] (e.g. a wheel).
   double normalContactForce(const std::string& geom) const;
+  /// Total contact force (normal and friction, W) that geom `from` exerts on geom `on` [N]
+  /// (e.g. the board on a wheel). Throws if a geom is absent. No allocation.
+  Eigen::Vector3d contactForce(const std::string& on, const std::string& from) const;
   /// Moves a geom of the world body (a marker such as a cone). Throws if absent.
   void setGeomPosition(const std::string& geom, const Eigen::Vector3d& position_W);
   /// World position of a site (e.g. "wheel_L_centre"). Throws if absent.
