@@ -32,7 +32,7 @@ int intervalAt(const NmpcTrajectory& tr, double t, double* alpha) {
 }  // namespace
 
 ScootingRun::ScootingRun(const rbd::RobotModel& robot, const ScootingRunConfig& config)
-    : robot_(robot), cfg_(config), planner_(config.planner) {
+    : cfg_(config), planner_(config.planner) {
   if (cfg_.cycles < 1) throw std::invalid_argument("ScootingRun: cycles must be >= 1");
   if (!(cfg_.board_mass_kg > 0.0) || !std::isfinite(cfg_.board_mass_kg))
     throw std::invalid_argument("ScootingRun: board_mass_kg must be positive");
@@ -170,9 +170,8 @@ bool ScootingRun::replan(int next_cycle) {
     ++result_.replan_failures;
     return false;
   }
-  ScootingProblem one = c;
   NmpcTrajectory tr;
-  if (!liftScootingPlan(p, one, frame_, NmpcModel::Trbo1d, sim_->time(), tr).empty() ||
+  if (!liftScootingPlan(p, c, frame_, NmpcModel::Trbo1d, sim_->time(), tr).empty() ||
       !ctrl_->setTrajectory(tr)) {
     ++result_.replan_failures;
     return false;

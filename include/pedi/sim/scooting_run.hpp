@@ -105,7 +105,6 @@ class ScootingRun {
   void sample(ScootingSample& s) const;
   bool replan(int next_cycle);
 
-  const rbd::RobotModel& robot_;
   ScootingRunConfig cfg_;
   TrbParams params_;
   std::unique_ptr<MujocoSim> sim_;
