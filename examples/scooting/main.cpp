@@ -4,7 +4,7 @@
 // MuJoCo, the board's pose streamed at 250 Hz as by motion capture.
 //
 //   scooting [--out DIR] [--cycles N] [--mass KG] [--noise-mm S] [--replan]
-//            [--torso-speed MPS] [--board-speed MPS]
+//            [--timing T_ACC,T_BRAKE,T_SETTLE] [--torso-speed MPS] [--board-speed MPS]
 //
 // Prints the board's displacement per cycle and in total next to the paper's 0.228 m over 8
 // cycles, and the mechanism (the forward force on the board while braking, the normal force's
@@ -33,6 +33,13 @@ int main(int argc, char** argv) {
       cfg.object_position_noise_std_m = 1e-3 * std::atof(argv[++i]);
     } else if (a == "--replan") {
       cfg.replan_each_cycle = true;
+    } else if (a == "--timing" && has) {
+      double d[3];
+      if (std::sscanf(argv[++i], "%lf,%lf,%lf", &d[0], &d[1], &d[2]) != 3) {
+        std::fprintf(stderr, "--timing needs three durations, e.g. 0.5,0.2,0.5\n");
+        return 2;
+      }
+      cfg.cycle.phases = pedi::ScootingProblem::scootingCycle(d[0], d[1], d[2]).phases;
     } else if (a == "--torso-speed" && has) {
       cfg.cycle.limits.torso_speed_max = std::atof(argv[++i]);
     } else if (a == "--board-speed" && has) {
@@ -40,7 +47,8 @@ int main(int argc, char** argv) {
     } else {
       std::fprintf(stderr,
                    "usage: scooting [--out DIR] [--cycles N] [--mass KG] [--noise-mm S] "
-                   "[--replan] [--torso-speed MPS] [--board-speed MPS]\n");
+                   "[--replan] [--timing T_ACC,T_BRAKE,T_SETTLE] [--torso-speed MPS] "
+                   "[--board-speed MPS]\n");
       return 2;
     }
   }

@@ -148,4 +148,67 @@ TEST(ScootingPlanner, BadInputsAreInvalidInput) {
   }
 }
 
+TEST(ScootingPlanner, BoardMovesOnlyInSlipPhasesAndLimitsHoldTo1e6) {
+  // Checked on the plan's numbers alone, not through the transcription's rows.
+  const ScootingProblem pr = ScootingProblem::scootingCycle();
+  const ScootingPlan& plan = cyclePlan();
+  ASSERT_EQ(plan.status, PlannerStatus::Solved) << plan.message;
+  const auto& L = pr.limits;
+  const double tol = 1e-6;
+  double slid = 0.0;
+  for (int k = 0; k < plan.numIntervals(); ++k) {
+    const Eigen::VectorXd a = plan.x.col(k), b = plan.x.col(k + 1);
+    const double dx_o = b[sg::kObjectX] - a[sg::kObjectX];
+    if (plan.slip[k]) {
+      EXPECT_GE(dx_o, -tol) << k;  // forward slide (d = +1)
+      EXPECT_LE(b[sg::kVel + sg::kObjectX], L.object_speed_max + tol) << k;
+      slid += dx_o;
+    } else {
+      EXPECT_NEAR(dx_o, 0.0, tol) << "the board moved in stick interval " << k;
+    }
+    const Eigen::VectorXd u = plan.u.col(k);
+    EXPECT_LE(std::abs(u[sg::kForceX]), L.leg_force_max + tol);
+    EXPECT_LE(std::abs(u[sg::kForceZ]), L.leg_force_max + tol);
+    EXPECT_LE(std::abs(u[sg::kTorque]), L.wheel_torque_max + tol);
+    EXPECT_GE(u[sg::kGrfZ], L.lambda_z_min - tol);
+    EXPECT_LE(u[sg::kGrfZ], L.lambda_z_max + tol);
+    EXPECT_LE(std::abs(u[sg::kGrfX]), L.mu_wheel_object * u[sg::kGrfZ] + tol);
+  }
+  for (int k = 0; k <= plan.numIntervals(); ++k) {
+    const Eigen::VectorXd x = plan.x.col(k);
+    EXPECT_LE(std::abs(x[sg::kPitch]), L.pitch_max + tol);
+    const double h = x[sg::kTorsoZ] - x[sg::kWheelZ];
+    EXPECT_GE(h, L.torso_height_min - tol);
+    EXPECT_LE(h, L.torso_height_max + tol);
+    EXPECT_LE(std::abs(x[sg::kTorsoX] - x[sg::kWheelX]), L.torso_offset_max + tol);
+    EXPECT_LE(std::abs(x[sg::kVel + sg::kTorsoX]), L.torso_speed_max + tol);
+    EXPECT_NEAR(x[sg::kWheelZ], plan.x(sg::kWheelZ, 0), tol) << "wheel left the board, knot " << k;
+  }
+  EXPECT_NEAR(slid, plan.displacement_m, 1e-9);
+  EXPECT_GT(slid, 0.01);
+}
+
+TEST(ScootingPlanner, DefectsAndCoulombRowsHoldTo1e6) {
+  const ScootingProblem pr = ScootingProblem::scootingCycle();
+  const ScootingPlan& plan = cyclePlan();
+  ASSERT_EQ(plan.status, PlannerStatus::Solved) << plan.message;
+  std::array<double, pedi::generated::kNumParams> p{};
+  pr.params.toArray(p.data());
+  const double mu = pr.limits.mu_object_ground, mog = pr.params.object_mass_kg * 9.81;
+  double worst_defect = 0.0, worst_coulomb = 0.0;
+  for (int k = 0; k < plan.numIntervals(); ++k) {
+    Eigen::Matrix<double, 14, 1> xn;
+    const Eigen::Matrix<double, 14, 1> xk = plan.x.col(k);
+    const Eigen::Matrix<double, 6, 1> uk = plan.u.col(k);
+    pedi::generated::sagittal_step(xk.data(), uk.data(), p.data(), plan.t[k + 1] - plan.t[k],
+                                   xn.data());
+    worst_defect = std::max(worst_defect, (xn - plan.x.col(k + 1)).lpNorm<Eigen::Infinity>());
+    const double N = uk[sg::kGrfZ] + mog, fo = uk[sg::kObjectFriction];
+    worst_coulomb =
+        std::max(worst_coulomb, plan.slip[k] ? std::abs(fo + mu * N) : std::abs(fo) - mu * N);
+  }
+  EXPECT_LE(worst_defect, 1e-6);
+  EXPECT_LE(worst_coulomb, 1e-6);
+}
+
 }  // namespace

@@ -4,6 +4,10 @@ if(TARGET pedipulation::sim)
   pedi_add_gtest(test_closed_loop SOURCES test_closed_loop.cpp LIBS pedipulation::sim)
   # The TRBO-1D NMPC standing on a free board, its pose streamed as by motion capture.
   pedi_add_gtest(test_object_closed_loop SOURCES test_object_closed_loop.cpp LIBS pedipulation::sim)
+  # Scooting in closed loop: two planned cycles, re-planning with a noisy board stream, a
+  # board too heavy to plan for.
+  pedi_add_gtest(test_scooting_closed_loop SOURCES test_scooting_closed_loop.cpp
+                 LIBS pedipulation::sim)
   # Off-screen rendering; skips (with the reason) where no EGL context can be made.
   pedi_add_gtest(test_offscreen_renderer SOURCES test_offscreen_renderer.cpp LIBS pedipulation::sim)
 else()
