@@ -7,4 +7,4 @@ ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
   -DPEDI_BUILD_SIM=ON
 BUILD="${PEDI_BUILD_DIR:-$ROOT/build}"
 mkdir -p "$ROOT/out"
-"$BUILD/examples/velocity_tracking/velocity_tracking" --out "$ROOT/out/velocity_tracking"
+"$BUILD/examples/scooting/scooting" --out "$ROOT/out/scooting"

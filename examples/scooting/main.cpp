@@ -114,6 +114,8 @@ int main(int argc, char** argv) {
       "  board sliding (|v_o| > 2 cm/s): %.0f %% of the planned slip time, %.0f %% of "
       "the stick time\n",
       100.0 * r.board_sliding_fraction_in_slip, 100.0 * r.board_sliding_fraction_in_stick);
+  std::printf("wheels on the board: closest approach to its edge %.3f m\n",
+              r.wheel_edge_margin_min_m);
   if (cfg.replan_each_cycle)
     std::printf("re-plans: %d (%d failed), slowest %.3f s\n", r.replans, r.replan_failures,
                 r.replan_time_max_s);

@@ -15,10 +15,10 @@ namespace pedi::sim {
 
 namespace {
 
-constexpr double kBoardHeight = 0.03;  // scene_scooting.xml: the board is 0.03 m thick
 constexpr const char* kBoard = "object";
 constexpr const char* kWheelGeoms[2] = {"wheel_L_collision", "wheel_R_collision"};
-constexpr double kSlidingSpeed = 0.02;  // |v_o| above this counts as sliding [m/s]
+constexpr double kSlidingSpeed = 0.02;     // |v_o| above this counts as sliding [m/s]
+constexpr double kWheelHalfWidth = 0.025;  // tron1.xml wheel cylinders
 
 /// Interval of `tr` that holds t (clamped), and the interpolation weight within it.
 int intervalAt(const NmpcTrajectory& tr, double t, double* alpha) {
@@ -43,14 +43,19 @@ ScootingRun::ScootingRun(const rbd::RobotModel& robot, const ScootingRunConfig& 
   params_.wheel_on_object = {true, true};
   params_.object_axis_W = Eigen::Vector3d::UnitX();
 
+  sim_ = std::make_unique<MujocoSim>(sceneFile(cfg_.scene), robot);
+  const int board_geom = mj_name2id(sim_->model(), mjOBJ_GEOM, kBoard);
+  if (board_geom < 0 || sim_->model()->geom_type[board_geom] != mjGEOM_BOX)
+    throw std::invalid_argument("ScootingRun: the scene has no box geom '" + std::string(kBoard) +
+                                "'");
+  const double board_height = 2.0 * sim_->model()->geom_size[3 * board_geom + 2];
   LocomotionConfig c = cfg_.controller;
   c.nmpc.model = NmpcModel::Trbo1d;
-  c.nmpc.limits.object_top_height = kBoardHeight;
+  c.nmpc.limits.object_top_height = board_height;
   c.nmpc.limits.mu_wheel_object = cfg_.cycle.limits.mu_wheel_object;
   c.nmpc.limits.mu_object_ground = cfg_.cycle.limits.mu_object_ground;
   c.initial_wheel_modes = {ContactMode::Object, ContactMode::Object};
 
-  sim_ = std::make_unique<MujocoSim>(sceneFile("scene_scooting.xml"), robot);
   {
     // The board's mass (inertia scaled with it) and the derived constants.
     mjModel* m = sim_->model();
@@ -61,12 +66,12 @@ ScootingRun::ScootingRun(const rbd::RobotModel& robot, const ScootingRunConfig& 
     mj_setConst(m, sim_->data());
   }
   Eigen::VectorXd q0 = standingConfiguration(robot, c.wbc.wheel_frames[0], c.wbc.wheel_radius_m);
-  q0[2] += kBoardHeight;
+  q0[2] += board_height;
   sim_->reset(q0);
   // The board under both wheels, centred on their midpoint.
   const Eigen::Vector3d mid =
       0.5 * (sim_->sitePosition("wheel_L_centre") + sim_->sitePosition("wheel_R_centre"));
-  sim_->setBodyPosition(kBoard, Eigen::Vector3d(mid.x(), mid.y(), 0.5 * kBoardHeight));
+  sim_->setBodyPosition(kBoard, Eigen::Vector3d(mid.x(), mid.y(), 0.5 * board_height));
   sim_->reset(q0);
 
   ClosedLoopConfig lc = cfg_.loop;
@@ -198,12 +203,23 @@ const ScootingResult& ScootingRun::run(
   long n_brake = 0, n_accel = 0, slide_brake = 0, slide_accel = 0;
   result_.displacement_m.clear();
   result_.total_displacement_m = 0.0;
+  const mjModel* m = sim_->model();
+  const int board_geom = mj_name2id(m, mjOBJ_GEOM, kBoard);
+  const double half_x = m->geom_size[3 * board_geom], half_y = m->geom_size[3 * board_geom + 1];
+  result_.wheel_edge_margin_min_m = 1e9;
   loop_->run(t_end - t_start, [&] {
     const double t = sim_->time();
     const Eigen::VectorXd& q = loop_->state().q;
     const double tilt =
         Eigen::AngleAxisd(Eigen::Quaterniond(q[3], q[4], q[5], q[6]).normalized()).angle();
     if (tilt > 0.6 || q[2] < 0.5) result_.fell = true;
+    const Eigen::Vector3d board = sim_->bodyState(kBoard).position_W;
+    for (const char* site : {"wheel_L_centre", "wheel_R_centre"}) {
+      const Eigen::Vector3d d = sim_->sitePosition(site) - board;  // board stays level
+      result_.wheel_edge_margin_min_m =
+          std::min({result_.wheel_edge_margin_min_m, half_x - std::abs(d.x()),
+                    half_y - std::abs(d.y()) - kWheelHalfWidth});
+    }
     if (planned && boundary <= cfg_.cycles && t >= next_boundary) {
       const double s_now = e.dot(sim_->bodyState(kBoard).position_W);
       if (boundary == 0) {

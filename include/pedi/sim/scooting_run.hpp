@@ -1,6 +1,6 @@
 #pragma once
 // The scooting experiment in MuJoCo (paper Sec. VI-B, Fig. 1b): Tron1 with both wheels on a
-// free board (scene_scooting.xml), the TRBO-1D locomotion controller tracking the planner's
+// free board (scene_scooting_board.xml), the TRBO-1D locomotion controller tracking the planner's
 // accelerate-brake cycles lifted to NMPC references, the board's pose streamed as by motion
 // capture (docs/planner.md, "Closed loop").
 //
@@ -25,6 +25,9 @@ namespace pedi::sim {
 
 struct ScootingRunConfig {
   int cycles = 8;
+  /// A scene with a free body "object" (a 0.03 m thick box board) and the Table I friction
+  /// pairs; the board is centred under the wheels.
+  std::string scene = "scene_scooting_board.xml";
   double board_mass_kg = 4.0;  ///< the scene's board gets this mass (and the plan)
   /// One cycle: phases, limits and weights (its params and x_init are filled from the robot
   /// and the measured start).
@@ -63,6 +66,9 @@ struct ScootingResult {
   double total_displacement_m = 0.0;
   double planned_total_m = 0.0;
   bool fell = false;  ///< torso tilt above 0.6 rad or height below 0.5 m at some point
+  /// Smallest distance of a wheel's footprint (centre, half its width sideways) to the board's
+  /// edge over the run [m]; negative: a wheel went over the edge.
+  double wheel_edge_margin_min_m = 0.0;
   // The mechanism, from the measured forces on the wheels (both together):
   double brake_forward_force_peak_N =
       0.0;  ///< max of the force the wheels push the board forward with, in slip phases
