@@ -24,9 +24,11 @@ double clampInf(double v) { return std::isfinite(v) ? v : (v > 0 ? kIpoptInf : -
 
 class ScootingTnlp : public Ipopt::TNLP {
  public:
-  ScootingTnlp(const ScootingTranscription& tr, const Eigen::VectorXd& z0) : tr_(tr), z0_(z0) {}
+  ScootingTnlp(const ScootingTranscription& tr, const Eigen::VectorXd& z0,
+               const ScootingPlan* duals)
+      : tr_(tr), z0_(z0), duals_(duals) {}
 
-  Eigen::VectorXd z;
+  Eigen::VectorXd z, z_lower, z_upper, lambda;
   double obj = 0.0;
   Ipopt::SolverReturn ret = Ipopt::INTERNAL_ERROR;
   int iterations = 0;
@@ -51,11 +53,18 @@ class ScootingTnlp : public Ipopt::TNLP {
     }
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (init_z || init_lambda) return false;
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* zl, Number* zu,
+                          Index m, bool init_lambda, Number* lam) override {
+    if ((init_z || init_lambda) && duals_ == nullptr) return false;
     if (init_x)
       for (Index i = 0; i < n; ++i) x[i] = z0_[i];
+    if (init_z)
+      for (Index i = 0; i < n; ++i) {
+        zl[i] = duals_->bound_multipliers_lower[i];
+        zu[i] = duals_->bound_multipliers_upper[i];
+      }
+    if (init_lambda)
+      for (Index i = 0; i < m; ++i) lam[i] = duals_->constraint_multipliers[i];
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
@@ -94,11 +103,15 @@ class ScootingTnlp : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number obj_value,
-                         const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
+  void finalize_solution(Ipopt::SolverReturn status, Index n, const Number* x, const Number* zl,
+                         const Number* zu, Index m, const Number*, const Number* lam,
+                         Number obj_value, const Ipopt::IpoptData*,
+                         Ipopt::IpoptCalculatedQuantities*) override {
     ret = status;
     z = Eigen::Map<const Eigen::VectorXd>(x, n);
+    z_lower = Eigen::Map<const Eigen::VectorXd>(zl, n);
+    z_upper = Eigen::Map<const Eigen::VectorXd>(zu, n);
+    lambda = Eigen::Map<const Eigen::VectorXd>(lam, m);
     obj = obj_value;
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
@@ -111,6 +124,7 @@ class ScootingTnlp : public Ipopt::TNLP {
  private:
   const ScootingTranscription& tr_;
   Eigen::VectorXd z0_;
+  const ScootingPlan* duals_;  ///< the warm start's multipliers (nullptr: primal only)
 };
 
 bool finite(double v) { return std::isfinite(v); }
@@ -211,9 +225,18 @@ ScootingPlan ScootingPlanner::plan(const ScootingProblem& problem,
   try {
     const ScootingTranscription tr(problem);
     Eigen::VectorXd z0 = tr.initialGuess();
+    const ScootingPlan* duals = nullptr;
     if (warm_start != nullptr && warm_start->numIntervals() == tr.N() &&
         warm_start->x.cols() == tr.N() + 1 && warm_start->x.allFinite() &&
         warm_start->u.allFinite()) {
+      if (options_.warm_start_duals &&
+          warm_start->bound_multipliers_lower.size() == tr.numVariables() &&
+          warm_start->bound_multipliers_upper.size() == tr.numVariables() &&
+          warm_start->constraint_multipliers.size() == tr.numConstraints() &&
+          warm_start->bound_multipliers_lower.allFinite() &&
+          warm_start->bound_multipliers_upper.allFinite() &&
+          warm_start->constraint_multipliers.allFinite())
+        duals = warm_start;
       for (int k = 0; k <= tr.N(); ++k) {
         z0.segment<14>(tr.stateIndex(k)) = warm_start->x.col(k);
         if (k < tr.N()) z0.segment<6>(tr.inputIndex(k)) = warm_start->u.col(k);
@@ -232,15 +255,28 @@ ScootingPlan ScootingPlanner::plan(const ScootingProblem& problem,
     o.SetStringValue("linear_solver", options_.linear_solver);
     o.SetStringValue("mu_strategy", "adaptive");
     o.SetStringValue("hessian_approximation", options_.exact_hessian ? "exact" : "limited-memory");
+    if (duals != nullptr) {
+      // A primal-dual start near the solution: start the barrier small and keep the point.
+      o.SetStringValue("warm_start_init_point", "yes");
+      o.SetNumericValue("mu_init", options_.warm_start_mu_init);
+      o.SetNumericValue("warm_start_bound_push", 1e-6);
+      o.SetNumericValue("warm_start_slack_bound_push", 1e-6);
+      o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    }
     if (app->Initialize() != Ipopt::Solve_Succeeded) {
       plan.status = PlannerStatus::SolverError;
       plan.message = "Ipopt failed to initialise";
       return plan;
     }
-    Ipopt::SmartPtr<ScootingTnlp> nlp = new ScootingTnlp(tr, z0);
+    Ipopt::SmartPtr<ScootingTnlp> nlp = new ScootingTnlp(tr, z0, duals);
     const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(nlp);
     plan.iterations = nlp->iterations;
-    if (nlp->z.size() == tr.numVariables()) fillPlan(tr, nlp->z, plan);
+    if (nlp->z.size() == tr.numVariables()) {
+      fillPlan(tr, nlp->z, plan);
+      plan.bound_multipliers_lower = nlp->z_lower;
+      plan.bound_multipliers_upper = nlp->z_upper;
+      plan.constraint_multipliers = nlp->lambda;
+    }
     const double viol =
         nlp->z.size() ? plan.max_violation : std::numeric_limits<double>::infinity();
     const bool feasible = viol <= 10.0 * options_.constraint_tol;

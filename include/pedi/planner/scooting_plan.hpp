@@ -21,6 +21,9 @@ struct ScootingPlan {
   double max_violation = 0.0;  ///< largest constraint / bound violation of the returned plan
   int iterations = 0;
   double solve_time_s = 0.0;
+  /// The solver's multipliers at the returned point (bounds of every variable, rows of the
+  /// transcription): a primal-dual warm start for the next solve of the same size.
+  Eigen::VectorXd bound_multipliers_lower, bound_multipliers_upper, constraint_multipliers;
 
   bool ok() const { return status == PlannerStatus::Solved; }
   int numIntervals() const { return static_cast<int>(u.cols()); }

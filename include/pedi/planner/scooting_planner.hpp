@@ -18,6 +18,10 @@ struct ScootingPlannerOptions {
   double time_limit_s = 60.0;
   int print_level = 0;
   std::string linear_solver = "mumps";
+  /// With a warm start that carries multipliers: start Ipopt from the primal-dual point with
+  /// the barrier at warm_start_mu_init (instead of the primal point only, barrier 0.1).
+  bool warm_start_duals = true;
+  double warm_start_mu_init = 1e-4;
 };
 
 class ScootingPlanner {
@@ -25,7 +29,8 @@ class ScootingPlanner {
   explicit ScootingPlanner(const ScootingPlannerOptions& options = {}) : options_(options) {}
 
   /// Validates and solves. Never throws on a bad or infeasible task: see ScootingPlan::status.
-  /// `warm_start` (optional): a previous plan with the same number of intervals.
+  /// `warm_start` (optional): a previous plan with the same number of intervals (its
+  /// multipliers, when present, start the duals too).
   ScootingPlan plan(const ScootingProblem& problem, const ScootingPlan* warm_start = nullptr) const;
 
   /// Empty when the problem is well formed, else the reason (used for InvalidInput).
