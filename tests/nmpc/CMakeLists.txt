@@ -8,3 +8,4 @@ pedi_add_gtest(test_nmpc_chord SOURCES test_nmpc_chord.cpp)
 pedi_add_gtest(test_nmpc_config SOURCES test_nmpc_config.cpp)
 # the Riccati IPM's iterates, bitwise, against recorded values
 pedi_add_gtest(test_riccati_bitwise SOURCES test_riccati_bitwise.cpp)
+pedi_add_gtest(test_nmpc_trajectory SOURCES test_nmpc_trajectory.cpp)
