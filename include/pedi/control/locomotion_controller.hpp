@@ -119,8 +119,8 @@ class LocomotionController {
   /// the wheels' contact and the object's stick / slip): while set, it replaces the velocity
   /// command's reference and schedule. Returns false (nothing changed) when
   /// NmpcTrajectory::check fails or a stage mode is one the NMPC rejects. Copies the
-  /// trajectory (allocates only when it is longer than any before); the planner side picks it
-  /// up at its next solve, so it may be called while the planner thread runs.
+  /// trajectory (it may allocate: call it between ticks, not inside one); the planner side
+  /// picks it up at its next solve, so it may be called while the planner thread runs.
   bool setTrajectory(const NmpcTrajectory& trajectory);
   /// Back to the velocity command.
   void clearTrajectory();
