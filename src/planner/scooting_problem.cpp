@@ -26,17 +26,9 @@ const char* toString(PlannerStatus s) {
   return "?";
 }
 
-int ScootingProblem::numIntervals() const {
-  int n = 0;
-  for (const ScootingPhase& p : phases) n += p.intervals;
-  return n;
-}
+int ScootingProblem::numIntervals() const { return pedi::numIntervals(phases); }
 
-double ScootingProblem::duration() const {
-  double t = 0.0;
-  for (const ScootingPhase& p : phases) t += p.duration_s;
-  return t;
-}
+double ScootingProblem::duration() const { return pedi::duration(phases); }
 
 Eigen::Matrix<double, 14, 1> ScootingProblem::standingState(const TrbParams& p,
                                                             double board_height_m) {

@@ -6,18 +6,12 @@
 #include <vector>
 
 #include "pedi/model/trb_params.hpp"
+#include "pedi/planner/slide_phase.hpp"
 
 namespace pedi {
 
-/// One phase of the schedule: `intervals` equal intervals of duration `duration_s / intervals`,
-/// with the object sticking (`slip == false`) or sliding in direction `slip_direction`.
-struct ScootingPhase {
-  double duration_s = 0.0;
-  int intervals = 0;
-  bool slip = false;       ///< s_k: the object-ground contact slides during this phase
-  int slip_direction = 1;  ///< d in {+1, -1}: f_o = -d mu_o N, d sdot_o >= 0 while sliding
-  bool on_object = true;   ///< the (lumped) wheel presses on the object; else lambda = 0
-};
+/// The scooting schedule's phases (`on_object`: the lumped wheel presses on the board).
+using ScootingPhase = SlidePhase;
 
 /// Limits of the sagittal model. Forces and torques are those of the lumped wheel body (both
 /// legs / both wheels together).
