@@ -117,4 +117,99 @@ Eigen::Matrix<double, 14, 1> sagittalStateOf(const Eigen::Ref<const Eigen::Vecto
   return xs;
 }
 
+std::string liftLateralSlidePlan(const LateralSlidePlan& plan, const LateralSlideProblem& problem,
+                                 const SagittalFrame& frame, NmpcModel model, double t0_s,
+                                 NmpcTrajectory& out) {
+  namespace fr = frontal;
+  if (!plan.ok()) return "the plan is not solved";
+  const int K = plan.numIntervals();
+  if (K < 1 || plan.x.rows() != fr::kNx || plan.x.cols() != K + 1 || plan.u.rows() != fr::kNu ||
+      plan.t.size() != K + 1 || static_cast<int>(plan.slip.size()) != K ||
+      static_cast<int>(plan.slip_direction.size()) != K || problem.numIntervals() != K)
+    return "plan and problem sizes disagree";
+  if (!frame.origin_W.allFinite() || !std::isfinite(frame.yaw_rad)) return "frame not finite";
+  const bool trbo = model == NmpcModel::Trbo1d;
+  const TrbParams& p = problem.params;
+  const Eigen::Vector3d h = frame.heading(), l = frame.lateral(), ez = Eigen::Vector3d::UnitZ();
+  if (trbo && (p.object_axis_W - l).norm() > 1e-9)
+    return "the frame's lateral axis is not the object's slide axis";
+  // Stance places along the heading relative to the torso COM, and the stance pitch.
+  const Eigen::Matrix<double, trb::kNx, 1> stance = trbStandingState(p);
+  double along_m[2];
+  for (int i = 0; i < 2; ++i) along_m[i] = stance[trb::wheelPos(i)] - stance[trb::kTorsoPos];
+  const int ow = problem.object_wheel == 0 ? 0 : 1;
+
+  const int nq = trbo ? trbo1d::kNq : trb::kNq, nx = 2 * nq;
+  const int nu = trbo ? trbo1d::kNu : trb::kNu;
+  out.t.resize(static_cast<std::size_t>(K + 1));
+  out.x.assign(static_cast<std::size_t>(K + 1), Eigen::VectorXd::Zero(nx));
+  out.u.assign(static_cast<std::size_t>(K), Eigen::VectorXd::Zero(nu));
+  out.modes.assign(static_cast<std::size_t>(K), StageMode{});
+  for (int k = 0; k <= K; ++k) {
+    out.t[static_cast<std::size_t>(k)] = t0_s + plan.t[k];
+    const auto xf = plan.x.col(k);
+    Eigen::VectorXd& x = out.x[static_cast<std::size_t>(k)];
+    x.segment<3>(trb::kTorsoPos) = frame.origin_W + xf[fr::kTorsoY] * l + xf[fr::kTorsoZ] * ez;
+    x.segment<3>(trb::kTorsoEuler) =
+        Eigen::Vector3d(xf[fr::kRoll], stance[trb::kTorsoEuler + 1], frame.yaw_rad);
+    x.segment<3>(nq + trb::kTorsoPos) =
+        xf[fr::kVel + fr::kTorsoY] * l + xf[fr::kVel + fr::kTorsoZ] * ez;
+    x[nq + trb::kTorsoEuler] = xf[fr::kVel + fr::kRoll];
+    for (int i = 0; i < 2; ++i) {
+      x.segment<3>(trb::wheelPos(i)) =
+          frame.origin_W + along_m[i] * h + xf[fr::wheelY(i)] * l + xf[fr::wheelZ(i)] * ez;
+      x.segment<3>(nq + trb::wheelPos(i)) =
+          xf[fr::kVel + fr::wheelY(i)] * l + xf[fr::kVel + fr::wheelZ(i)] * ez;
+    }
+    if (trbo) {
+      x[trbo1d::kObjectPos] = p.object_axis_W.dot(frame.origin_W) + xf[fr::kObjectY];
+      x[nq + trbo1d::kObjectPos] = xf[fr::kVel + fr::kObjectY];
+    }
+  }
+  for (int k = 0; k < K; ++k) {
+    const auto uf = plan.u.col(k);
+    Eigen::VectorXd& u = out.u[static_cast<std::size_t>(k)];
+    for (int i = 0; i < 2; ++i) {
+      u.segment<3>(trb::legForce(i)) = uf[fr::legForce(i)] * l + uf[fr::legForce(i) + 1] * ez;
+      u.segment<3>(trb::grf(i)) = uf[fr::grf(i)] * l + uf[fr::grf(i) + 1] * ez;
+    }
+    if (trbo) u[trbo1d::kObjectFriction] = uf[fr::kObjectFriction];
+    StageMode& m = out.modes[static_cast<std::size_t>(k)];
+    m.wheel[ow] = ContactMode::Object;
+    m.wheel[1 - ow] = ContactMode::Ground;
+    m.object =
+        trbo && plan.slip[static_cast<std::size_t>(k)] ? ObjectMode::Slip : ObjectMode::Stick;
+    m.slide_direction = plan.slip_direction[static_cast<std::size_t>(k)];
+  }
+  return "";
+}
+
+Eigen::Matrix<double, 16, 1> frontalStateOf(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                            const SagittalFrame& frame) {
+  namespace fr = frontal;
+  constexpr int nq = trbo1d::kNq;
+  const Eigen::Vector3d l = frame.lateral();
+  Eigen::Matrix<double, 16, 1> xf = Eigen::Matrix<double, 16, 1>::Zero();
+  if (x.size() != trbo1d::kNx) return xf * NAN;
+  const Eigen::Vector3d pt = x.segment<3>(trb::kTorsoPos) - frame.origin_W;
+  const Eigen::Vector3d vt = x.segment<3>(nq + trb::kTorsoPos);
+  xf[fr::kTorsoY] = l.dot(pt);
+  xf[fr::kTorsoZ] = pt.z();
+  xf[fr::kRoll] = x[trb::kTorsoEuler];
+  xf[fr::kVel + fr::kTorsoY] = l.dot(vt);
+  xf[fr::kVel + fr::kTorsoZ] = vt.z();
+  xf[fr::kVel + fr::kRoll] = x[nq + trb::kTorsoEuler];
+  for (int i = 0; i < 2; ++i) {
+    const Eigen::Vector3d pw = x.segment<3>(trb::wheelPos(i)) - frame.origin_W;
+    const Eigen::Vector3d vw = x.segment<3>(nq + trb::wheelPos(i));
+    xf[fr::wheelY(i)] = l.dot(pw);
+    xf[fr::wheelZ(i)] = pw.z();
+    xf[fr::kVel + fr::wheelY(i)] = l.dot(vw);
+    xf[fr::kVel + fr::wheelZ(i)] = vw.z();
+  }
+  xf[fr::kObjectY] = x[trbo1d::kObjectPos] - l.dot(frame.origin_W);
+  xf[fr::kVel + fr::kObjectY] = x[nq + trbo1d::kObjectPos];
+  return xf;
+}
+
 }  // namespace pedi

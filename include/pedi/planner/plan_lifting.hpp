@@ -1,7 +1,8 @@
 #pragma once
-// A scooting plan (sagittal TRBO, both wheels lumped) lifted to a TRB / TRBO-1D NMPC reference
-// and contact schedule (docs/planner.md, "Lifting to the NMPC"), and the inverse map of a
-// TRBO-1D state onto the planner's sagittal state (to re-plan from the measured state).
+// A scooting plan (sagittal TRBO, both wheels lumped) or a lateral-slide plan (frontal TRBO)
+// lifted to a TRB / TRBO-1D NMPC reference and contact schedule (docs/planner.md, "Lifting to
+// the NMPC"), and the inverse maps of a TRBO-1D state onto the planners' planar states (to
+// re-plan from the measured state).
 //
 //   pedi::SagittalFrame frame{origin_W, yaw};                // where the plan's x-z plane lies
 //   pedi::NmpcTrajectory ref;
@@ -17,6 +18,8 @@
 
 #include "pedi/nmpc/nmpc_config.hpp"
 #include "pedi/nmpc/nmpc_trajectory.hpp"
+#include "pedi/planner/lateral_slide_plan.hpp"
+#include "pedi/planner/lateral_slide_problem.hpp"
 #include "pedi/planner/scooting_plan.hpp"
 #include "pedi/planner/scooting_problem.hpp"
 
@@ -48,5 +51,24 @@ std::string liftScootingPlan(const ScootingPlan& plan, const ScootingProblem& pr
 /// x_o = s_o - e_o . origin_W (e_o the heading).
 Eigen::Matrix<double, 14, 1> sagittalStateOf(const Eigen::Ref<const Eigen::VectorXd>& x_trbo1d,
                                              const SagittalFrame& frame);
+
+/// Lifts a lateral-slide plan into `out`, its knot times shifted by t0_s. The plan's (y, z)
+/// plane is the vertical plane through frame.origin_W across the heading: plan y along
+/// frame.lateral(), z along e_z, (0, 0) at origin_W. Torso and wheels keep their stance position
+/// along the heading and the stance pitch (from trbStandingState), yaw = frame.yaw_rad, roll and
+/// the (y, z) motion from the plan, wheel spin and torques zero. TRBO-1D: the slide axis
+/// problem.params.object_axis_W must be frame.lateral(), s_o = e_o . origin_W + y_o; the object
+/// wheel is ContactMode::Object, the other one Ground; stick / slip and the slide direction per
+/// interval from the plan. TRB: the same without the object.
+/// Returns an empty string, or why nothing was lifted (plan not solved, sizes, axis).
+std::string liftLateralSlidePlan(const LateralSlidePlan& plan, const LateralSlideProblem& problem,
+                                 const SagittalFrame& frame, NmpcModel model, double t0_s,
+                                 NmpcTrajectory& out);
+
+/// The planner's frontal state of a TRBO-1D state x (size trbo1d::kNx) seen in `frame`: torso and
+/// wheel (y, z) along frame.lateral() and e_z, roll, their rates, y_o = s_o - e_o . origin_W (e_o
+/// the lateral axis).
+Eigen::Matrix<double, 16, 1> frontalStateOf(const Eigen::Ref<const Eigen::VectorXd>& x_trbo1d,
+                                            const SagittalFrame& frame);
 
 }  // namespace pedi
