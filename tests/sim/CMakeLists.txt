@@ -8,6 +8,9 @@ if(TARGET pedipulation::sim)
   # board too heavy to plan for.
   pedi_add_gtest(test_scooting_closed_loop SOURCES test_scooting_closed_loop.cpp
                  LIBS pedipulation::sim)
+  # The lateral-slide plan tracked by the TRBO-1D NMPC, one wheel on the 1 kg object.
+  pedi_add_gtest(test_lateral_slide_closed_loop SOURCES test_lateral_slide_closed_loop.cpp
+                 LIBS pedipulation::sim)
   # Off-screen rendering; skips (with the reason) where no EGL context can be made.
   pedi_add_gtest(test_offscreen_renderer SOURCES test_offscreen_renderer.cpp LIBS pedipulation::sim)
 else()
