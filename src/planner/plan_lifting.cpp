@@ -4,6 +4,7 @@
 
 #include "pedi/model/trb_index.hpp"
 #include "pedi/model/trb_model.hpp"
+#include "pedi/planner/lateral_slide_planner.hpp"
 
 namespace pedi {
 
@@ -210,6 +211,34 @@ Eigen::Matrix<double, 16, 1> frontalStateOf(const Eigen::Ref<const Eigen::Vector
   xf[fr::kObjectY] = x[trbo1d::kObjectPos] - l.dot(frame.origin_W);
   xf[fr::kVel + fr::kObjectY] = x[nq + trbo1d::kObjectPos];
   return xf;
+}
+
+LateralSlidePlan planLateralSlideFrom(const Eigen::Ref<const Eigen::VectorXd>& x,
+                                      LateralSlideProblem problem, double t0_s, NmpcTrajectory& out,
+                                      const PlannerOptions& options) {
+  LateralSlidePlan plan;
+  if (x.size() != trbo1d::kNx || !x.allFinite()) {
+    plan.status = PlannerStatus::InvalidInput;
+    plan.message = "invalid input: the measured state is not a finite TRBO-1D state";
+    return plan;
+  }
+  const Eigen::Vector3d& e_o = problem.params.object_axis_W;
+  SagittalFrame frame;
+  frame.yaw_rad = std::atan2(-e_o.x(), e_o.y());  // frame.lateral() = e_o
+  frame.origin_W = x.segment<3>(trb::kTorsoPos);
+  frame.origin_W.z() = 0.0;
+  problem.x_init = frontalStateOf(x, frame);
+  problem.x_init.tail<8>().setZero();
+  plan = LateralSlidePlanner(options).plan(problem);
+  if (plan.ok()) {
+    const std::string why =
+        liftLateralSlidePlan(plan, problem, frame, NmpcModel::Trbo1d, t0_s, out);
+    if (!why.empty()) {
+      plan.status = PlannerStatus::InvalidInput;
+      plan.message = "invalid input: " + why;
+    }
+  }
+  return plan;
 }
 
 }  // namespace pedi

@@ -215,5 +215,24 @@ TEST(PlanLifting, LateralSlideInverseMapAndRefusals) {
   EXPECT_NE(liftLateralSlidePlan(failed, l.problem, l.frame, NmpcModel::Trbo1d, 0.0, out), "");
 }
 
+TEST(PlanLifting, PlansALateralSlideFromAMeasuredState) {
+  const LiftedSlide l = liftSlide(0.3);
+  ASSERT_TRUE(l.plan.ok()) << l.plan.message;
+  Eigen::VectorXd x = l.ref.x[0];
+  x[trbo1d::kVel + trb::kTorsoPos + 1] = 0.05;  // measured rates: the plan starts at rest
+  NmpcTrajectory out;
+  const LateralSlidePlan plan = planLateralSlideFrom(x, l.problem, 3.0, out);
+  ASSERT_TRUE(plan.ok()) << plan.message;
+  ASSERT_EQ(out.check(trbo1d::kNx, trbo1d::kNu), std::string());
+  EXPECT_NEAR(out.t[0], 3.0, 1e-12);
+  // the first knot is the measured configuration (x is a lifted state, so its places along the
+  // heading are the stance ones the lift uses), at rest
+  EXPECT_LT((out.x[0].head<trbo1d::kNq>() - x.head<trbo1d::kNq>()).lpNorm<Eigen::Infinity>(), 1e-9);
+  EXPECT_LT(out.x[0].tail<trbo1d::kNq>().lpNorm<Eigen::Infinity>(), 1e-12);
+  Eigen::VectorXd bad = x;
+  bad[trb::kTorsoPos] = NAN;
+  EXPECT_EQ(planLateralSlideFrom(bad, l.problem, 0.0, out).status, PlannerStatus::InvalidInput);
+}
+
 }  // namespace
 }  // namespace pedi

@@ -58,17 +58,10 @@ TEST(LateralSlideClosedLoop, PushesTheObjectAwayAndPullsItBack) {
   // Plan from the measured state (at rest), lift, hand over.
   LateralSlideProblem pr = LateralSlideProblem::pushAndPull(kDistance, kDistance, 0.8, 0.02);
   pr.params = r.params;
-  const Eigen::Vector3d e_o = r.params.object_axis_W;
-  SagittalFrame frame;
-  frame.yaw_rad = std::atan2(-e_o.x(), e_o.y());  // lateral() = e_o
-  frame.origin_W = r.ctrl->lastTrbState().segment<3>(trb::kTorsoPos);
-  frame.origin_W.z() = 0.0;
-  pr.x_init = frontalStateOf(r.ctrl->lastTrbState(), frame);
-  pr.x_init.tail<8>().setZero();
-  const LateralSlidePlan plan = LateralSlidePlanner().plan(pr);
-  ASSERT_TRUE(plan.ok()) << plan.message;
   NmpcTrajectory traj;
-  ASSERT_EQ(liftLateralSlidePlan(plan, pr, frame, NmpcModel::Trbo1d, r.sim->time(), traj), "");
+  const LateralSlidePlan plan =
+      planLateralSlideFrom(r.ctrl->lastTrbState(), pr, r.sim->time(), traj);
+  ASSERT_TRUE(plan.ok()) << plan.message;
   ASSERT_TRUE(r.ctrl->setTrajectory(traj));
 
   const double y0 = r.sim->bodyState("object").position_W.y();

@@ -20,6 +20,7 @@
 #include "pedi/nmpc/nmpc_trajectory.hpp"
 #include "pedi/planner/lateral_slide_plan.hpp"
 #include "pedi/planner/lateral_slide_problem.hpp"
+#include "pedi/planner/planner_options.hpp"
 #include "pedi/planner/scooting_plan.hpp"
 #include "pedi/planner/scooting_problem.hpp"
 
@@ -64,6 +65,16 @@ Eigen::Matrix<double, 14, 1> sagittalStateOf(const Eigen::Ref<const Eigen::Vecto
 std::string liftLateralSlidePlan(const LateralSlidePlan& plan, const LateralSlideProblem& problem,
                                  const SagittalFrame& frame, NmpcModel model, double t0_s,
                                  NmpcTrajectory& out);
+
+/// Re-planning from a measured TRBO-1D state x (e.g. LocomotionController::lastTrbState()):
+/// `problem.x_init` becomes x seen in the frame whose lateral axis is the slide axis
+/// (problem.params.object_axis_W) and whose origin lies below the torso, its rates zeroed (the
+/// slide starts at rest); the plan is solved and, when Solved, lifted to the TRBO-1D model
+/// into `out` with its knots from t0_s. Returns the plan (its status and message say why
+/// nothing was lifted).
+LateralSlidePlan planLateralSlideFrom(const Eigen::Ref<const Eigen::VectorXd>& x_trbo1d,
+                                      LateralSlideProblem problem, double t0_s, NmpcTrajectory& out,
+                                      const PlannerOptions& options = {});
 
 /// The planner's frontal state of a TRBO-1D state x (size trbo1d::kNx) seen in `frame`: torso and
 /// wheel (y, z) along frame.lateral() and e_z, roll, their rates, y_o = s_o - e_o . origin_W (e_o
