@@ -1,0 +1,3 @@
+if(TARGET pedipulation::sim)
+  pedi_add_example(lateral_slide SOURCES main.cpp LIBS pedipulation::sim)
+endif()
