@@ -17,45 +17,30 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxQ = 16, kMaxNz = 64;
 }  // namespace
 
-PlanarModelFunctions PlanarModelFunctions::sagittal() {
-  namespace g = generated;
-  PlanarModelFunctions m;
-  m.nq = g::sagittal_nx / 2;
-  m.nu = g::sagittal_nu;
-  m.qdd = &g::sagittal_qdd;
-  m.qdd_jac_nz = &g::sagittal_qdd_jac_nz;
-  m.qdd_hess_nz = &g::sagittal_qdd_hess_nz;
-  m.x_nnz = g::sagittal_qdd_x_nnz;
-  m.x_rows = g::sagittal_qdd_x_rows;
-  m.x_cols = g::sagittal_qdd_x_cols;
-  m.u_nnz = g::sagittal_qdd_u_nnz;
-  m.u_rows = g::sagittal_qdd_u_rows;
-  m.u_cols = g::sagittal_qdd_u_cols;
-  m.hess_nnz = g::sagittal_qdd_hess_nnz;
-  m.hess_rows = g::sagittal_qdd_hess_rows;
-  m.hess_cols = g::sagittal_qdd_hess_cols;
-  return m;
-}
-
-PlanarModelFunctions PlanarModelFunctions::frontal() {
-  namespace g = generated;
-  PlanarModelFunctions m;
-  m.nq = g::frontal_nx / 2;
-  m.nu = g::frontal_nu;
-  m.qdd = &g::frontal_qdd;
-  m.qdd_jac_nz = &g::frontal_qdd_jac_nz;
-  m.qdd_hess_nz = &g::frontal_qdd_hess_nz;
-  m.x_nnz = g::frontal_qdd_x_nnz;
-  m.x_rows = g::frontal_qdd_x_rows;
-  m.x_cols = g::frontal_qdd_x_cols;
-  m.u_nnz = g::frontal_qdd_u_nnz;
-  m.u_rows = g::frontal_qdd_u_rows;
-  m.u_cols = g::frontal_qdd_u_cols;
-  m.hess_nnz = g::frontal_qdd_hess_nnz;
-  m.hess_rows = g::frontal_qdd_hess_rows;
-  m.hess_cols = g::frontal_qdd_hess_cols;
-  return m;
-}
+// The generated planar model `prefix` (pedi/generated/<prefix>.hpp) as PlanarModelFunctions.
+#define PEDI_PLANAR_MODEL_FUNCTIONS(prefix)             \
+  PlanarModelFunctions PlanarModelFunctions::prefix() { \
+    namespace g = generated;                            \
+    PlanarModelFunctions m;                             \
+    m.nq = g::prefix##_nx / 2;                          \
+    m.nu = g::prefix##_nu;                              \
+    m.qdd = &g::prefix##_qdd;                           \
+    m.qdd_jac_nz = &g::prefix##_qdd_jac_nz;             \
+    m.qdd_hess_nz = &g::prefix##_qdd_hess_nz;           \
+    m.x_nnz = g::prefix##_qdd_x_nnz;                    \
+    m.x_rows = g::prefix##_qdd_x_rows;                  \
+    m.x_cols = g::prefix##_qdd_x_cols;                  \
+    m.u_nnz = g::prefix##_qdd_u_nnz;                    \
+    m.u_rows = g::prefix##_qdd_u_rows;                  \
+    m.u_cols = g::prefix##_qdd_u_cols;                  \
+    m.hess_nnz = g::prefix##_qdd_hess_nnz;              \
+    m.hess_rows = g::prefix##_qdd_hess_rows;            \
+    m.hess_cols = g::prefix##_qdd_hess_cols;            \
+    return m;                                           \
+  }
+PEDI_PLANAR_MODEL_FUNCTIONS(sagittal)
+PEDI_PLANAR_MODEL_FUNCTIONS(frontal)
+#undef PEDI_PLANAR_MODEL_FUNCTIONS
 
 CollocationNlp::CollocationNlp(const PlanarModelFunctions& model, std::vector<double> h,
                                const TrbParams& params)
@@ -114,6 +99,17 @@ void CollocationNlp::addDynamicsRows(int k) {
     addJacobian(r0 + nq + i, Xn + i, 1.0);
     addJacobian(r0 + nq + i, X + i, -1.0);
     addJacobian(r0 + nq + i, Xn + nq + i, -h_[k]);
+  }
+}
+
+void CollocationNlp::boundObjectRate(int object_rate, const IntervalSchedule& schedule,
+                                     double v_max) {
+  for (int k = 1; k <= N_; ++k) {
+    const int v = stateIndex(k) + object_rate;
+    const bool slip = schedule.slip[k - 1];
+    const int d = schedule.slip_direction[k - 1];
+    zl_[v] = slip && d < 0 ? -v_max : 0.0;
+    zu_[v] = slip && d > 0 ? v_max : 0.0;
   }
 }
 

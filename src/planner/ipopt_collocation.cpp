@@ -19,9 +19,10 @@ double clampInf(double v) { return std::isfinite(v) ? v : (v > 0 ? kIpoptInf : -
 
 class CollocationTnlp : public Ipopt::TNLP {
  public:
-  CollocationTnlp(const CollocationNlp& nlp, const Eigen::VectorXd& z0) : nlp_(nlp), z0_(z0) {}
+  CollocationTnlp(const CollocationNlp& nlp, const Eigen::VectorXd& z0, const PlanarPlan* duals)
+      : nlp_(nlp), z0_(z0), duals_(duals) {}
 
-  Eigen::VectorXd z;
+  Eigen::VectorXd z, z_lower, z_upper, lambda;
   int iterations = 0;
 
   bool get_nlp_info(Index& n, Index& m, Index& nnz_jac, Index& nnz_h,
@@ -44,11 +45,18 @@ class CollocationTnlp : public Ipopt::TNLP {
     }
     return true;
   }
-  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number*, Number*, Index,
-                          bool init_lambda, Number*) override {
-    if (init_z || init_lambda) return false;
+  bool get_starting_point(Index n, bool init_x, Number* x, bool init_z, Number* zl, Number* zu,
+                          Index m, bool init_lambda, Number* lam) override {
+    if ((init_z || init_lambda) && duals_ == nullptr) return false;
     if (init_x)
       for (Index i = 0; i < n; ++i) x[i] = z0_[i];
+    if (init_z)
+      for (Index i = 0; i < n; ++i) {
+        zl[i] = duals_->bound_multipliers_lower[i];
+        zu[i] = duals_->bound_multipliers_upper[i];
+      }
+    if (init_lambda)
+      for (Index i = 0; i < m; ++i) lam[i] = duals_->constraint_multipliers[i];
     return true;
   }
   bool eval_f(Index, const Number* x, bool, Number& f) override {
@@ -87,10 +95,13 @@ class CollocationTnlp : public Ipopt::TNLP {
     }
     return true;
   }
-  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number*,
-                         const Number*, Index, const Number*, const Number*, Number,
+  void finalize_solution(Ipopt::SolverReturn, Index n, const Number* x, const Number* zl,
+                         const Number* zu, Index m, const Number*, const Number* lam, Number,
                          const Ipopt::IpoptData*, Ipopt::IpoptCalculatedQuantities*) override {
     z = Eigen::Map<const Eigen::VectorXd>(x, n);
+    z_lower = Eigen::Map<const Eigen::VectorXd>(zl, n);
+    z_upper = Eigen::Map<const Eigen::VectorXd>(zu, n);
+    lambda = Eigen::Map<const Eigen::VectorXd>(lam, m);
   }
   bool intermediate_callback(Ipopt::AlgorithmMode, Index iter, Number, Number, Number, Number,
                              Number, Number, Number, Number, Index, const Ipopt::IpoptData*,
@@ -102,11 +113,12 @@ class CollocationTnlp : public Ipopt::TNLP {
  private:
   const CollocationNlp& nlp_;
   Eigen::VectorXd z0_;
+  const PlanarPlan* duals_;  ///< the warm start's multipliers (nullptr: primal only)
 };
 }  // namespace
 
 CollocationSolve solveWithIpopt(const CollocationNlp& nlp, const Eigen::VectorXd& z0,
-                                const PlannerOptions& options) {
+                                const PlannerOptions& options, const PlanarPlan* duals) {
   CollocationSolve out;
   try {
     Ipopt::SmartPtr<Ipopt::IpoptApplication> app = IpoptApplicationFactory();
@@ -121,15 +133,28 @@ CollocationSolve solveWithIpopt(const CollocationNlp& nlp, const Eigen::VectorXd
     o.SetStringValue("linear_solver", options.linear_solver);
     o.SetStringValue("mu_strategy", "adaptive");
     o.SetStringValue("hessian_approximation", options.exact_hessian ? "exact" : "limited-memory");
+    if (duals != nullptr) {
+      // A primal-dual start near the solution: start the barrier small and keep the point.
+      o.SetStringValue("warm_start_init_point", "yes");
+      o.SetNumericValue("mu_init", options.warm_start_mu_init);
+      o.SetNumericValue("warm_start_bound_push", 1e-6);
+      o.SetNumericValue("warm_start_slack_bound_push", 1e-6);
+      o.SetNumericValue("warm_start_mult_bound_push", 1e-6);
+    }
     if (app->Initialize() != Ipopt::Solve_Succeeded) {
       out.message = "Ipopt failed to initialise";
       return out;
     }
-    Ipopt::SmartPtr<CollocationTnlp> tnlp = new CollocationTnlp(nlp, z0);
+    Ipopt::SmartPtr<CollocationTnlp> tnlp = new CollocationTnlp(nlp, z0, duals);
     const Ipopt::ApplicationReturnStatus st = app->OptimizeTNLP(tnlp);
     out.iterations = tnlp->iterations;
     const bool have_z = tnlp->z.size() == nlp.numVariables();
-    if (have_z) out.z = tnlp->z;
+    if (have_z) {
+      out.z = tnlp->z;
+      out.z_lower = tnlp->z_lower;
+      out.z_upper = tnlp->z_upper;
+      out.lambda = tnlp->lambda;
+    }
     out.max_violation =
         have_z ? nlp.maxViolation(out.z.data()) : std::numeric_limits<double>::infinity();
     const bool feasible = out.max_violation <= 10.0 * options.constraint_tol;
@@ -164,6 +189,50 @@ CollocationSolve solveWithIpopt(const CollocationNlp& nlp, const Eigen::VectorXd
     out.message = std::string("exception: ") + e.what();
   }
   return out;
+}
+
+void solvePlan(const CollocationNlp& nlp, const PlanarPlan* warm, const PlannerOptions& options,
+               PlanarPlan& plan) {
+  const int N = nlp.N(), nx = nlp.nx(), nu = nlp.nu();
+  Eigen::VectorXd z0 = nlp.initialGuess();
+  const PlanarPlan* duals = nullptr;
+  if (warm != nullptr && warm->numIntervals() == N && warm->x.rows() == nx &&
+      warm->x.cols() == N + 1 && warm->u.rows() == nu && warm->x.allFinite() &&
+      warm->u.allFinite()) {
+    const int n = nlp.numVariables(), m = nlp.numConstraints();
+    if (options.warm_start_duals && warm->bound_multipliers_lower.size() == n &&
+        warm->bound_multipliers_upper.size() == n && warm->constraint_multipliers.size() == m &&
+        warm->bound_multipliers_lower.allFinite() && warm->bound_multipliers_upper.allFinite() &&
+        warm->constraint_multipliers.allFinite())
+      duals = warm;
+    for (int k = 0; k <= N; ++k) {
+      z0.segment(nlp.stateIndex(k), nx) = warm->x.col(k);
+      if (k < N) z0.segment(nlp.inputIndex(k), nu) = warm->u.col(k);
+    }
+    z0.head(nx) = nlp.lowerBounds().head(nx);  // x_0 is fixed to the task's initial state
+  }
+  const CollocationSolve sol = solveWithIpopt(nlp, z0, options, duals);
+  plan.status = sol.status;
+  plan.message = sol.message;
+  plan.iterations = sol.iterations;
+  plan.max_violation = sol.max_violation;
+  if (sol.z.size() != nlp.numVariables()) return;
+  plan.t.resize(N + 1);
+  plan.x.resize(nx, N + 1);
+  plan.u.resize(nu, N);
+  double t = 0.0;
+  for (int k = 0; k <= N; ++k) {
+    plan.t[k] = t;
+    plan.x.col(k) = sol.z.segment(nlp.stateIndex(k), nx);
+    if (k < N) {
+      plan.u.col(k) = sol.z.segment(nlp.inputIndex(k), nu);
+      t += nlp.dt(k);
+    }
+  }
+  plan.cost = nlp.cost(sol.z.data());
+  plan.bound_multipliers_lower = sol.z_lower;
+  plan.bound_multipliers_upper = sol.z_upper;
+  plan.constraint_multipliers = sol.lambda;
 }
 
 }  // namespace pedi::detail

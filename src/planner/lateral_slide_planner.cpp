@@ -18,32 +18,6 @@ namespace {
 namespace fr = pedi::frontal;
 bool finite(double v) { return std::isfinite(v); }
 
-void fillPlan(const LateralSlideTranscription& tr, const Eigen::VectorXd& z,
-              LateralSlidePlan& plan) {
-  const int N = tr.N();
-  plan.t.resize(N + 1);
-  plan.x.resize(16, N + 1);
-  plan.u.resize(9, N);
-  plan.hip_roll_torque_Nm.resize(2, N);
-  double t = 0.0;
-  for (int k = 0; k <= N; ++k) {
-    plan.t[k] = t;
-    plan.x.col(k) = z.segment<16>(tr.stateIndex(k));
-    if (k < N) {
-      plan.u.col(k) = z.segment<9>(tr.inputIndex(k));
-      for (int leg = 0; leg < 2; ++leg)
-        plan.hip_roll_torque_Nm(leg, k) =
-            frontalHipRollTorque(z.data() + tr.stateIndex(k), z.data() + tr.inputIndex(k),
-                                 tr.problem().params, leg)
-                .tau_Nm;
-      t += tr.dt(k);
-    }
-  }
-  plan.slip = tr.slip();
-  plan.slip_direction = tr.slipDirection();
-  plan.displacement_m = plan.x(fr::kObjectY, N) - plan.x(fr::kObjectY, 0);
-  plan.cost = tr.cost(z.data());
-}
 }  // namespace
 
 std::string LateralSlidePlanner::validate(const LateralSlideProblem& pr) {
@@ -144,22 +118,20 @@ LateralSlidePlan LateralSlidePlanner::plan(const LateralSlideProblem& problem,
   }
   try {
     const LateralSlideTranscription tr(problem);
-    Eigen::VectorXd z0 = tr.initialGuess();
-    if (warm_start != nullptr && warm_start->numIntervals() == tr.N() &&
-        warm_start->x.cols() == tr.N() + 1 && warm_start->x.rows() == 16 &&
-        warm_start->u.rows() == 9 && warm_start->x.allFinite() && warm_start->u.allFinite()) {
-      for (int k = 0; k <= tr.N(); ++k) {
-        z0.segment<16>(tr.stateIndex(k)) = warm_start->x.col(k);
-        if (k < tr.N()) z0.segment<9>(tr.inputIndex(k)) = warm_start->u.col(k);
+    detail::solvePlan(tr, warm_start, options_, plan);
+    if (plan.x.cols() == tr.N() + 1) {
+      plan.slip = tr.slip();
+      plan.slip_direction = tr.slipDirection();
+      plan.displacement_m = plan.x(fr::kObjectY, tr.N()) - plan.x(fr::kObjectY, 0);
+      plan.hip_roll_torque_Nm.resize(2, tr.N());
+      for (int k = 0; k < tr.N(); ++k) {
+        const Eigen::Matrix<double, 16, 1> x = plan.x.col(k);
+        const Eigen::Matrix<double, 9, 1> u = plan.u.col(k);
+        for (int leg = 0; leg < 2; ++leg)
+          plan.hip_roll_torque_Nm(leg, k) =
+              frontalHipRollTorque(x.data(), u.data(), problem.params, leg).tau_Nm;
       }
-      z0.segment<16>(0) = problem.x_init;
     }
-    const detail::CollocationSolve sol = detail::solveWithIpopt(tr, z0, options_);
-    plan.status = sol.status;
-    plan.message = sol.message;
-    plan.iterations = sol.iterations;
-    plan.max_violation = sol.max_violation;
-    if (sol.z.size() == tr.numVariables()) fillPlan(tr, sol.z, plan);
   } catch (const std::exception& e) {
     plan.status = PlannerStatus::SolverError;
     plan.message = std::string("exception: ") + e.what();

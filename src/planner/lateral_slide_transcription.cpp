@@ -67,17 +67,8 @@ LateralSlideTranscription::LateralSlideTranscription(const LateralSlideProblem& 
     zu_[X + fr::kRoll] = L.roll_max;
     zl_[X + fr::kVel + fr::kTorsoY] = -L.torso_speed_max;
     zu_[X + fr::kVel + fr::kTorsoY] = L.torso_speed_max;
-    const int vo = X + fr::kVel + fr::kObjectY;
-    if (!sched_.slip[k - 1]) {
-      zl_[vo] = zu_[vo] = 0.0;
-    } else if (sched_.slip_direction[k - 1] > 0) {
-      zl_[vo] = 0.0;
-      zu_[vo] = L.object_speed_max;
-    } else {
-      zl_[vo] = -L.object_speed_max;
-      zu_[vo] = 0.0;
-    }
   }
+  boundObjectRate(fr::kVel + fr::kObjectY, sched_, L.object_speed_max);
   const int XN = stateIndex(N_);
   zl_.segment<8>(XN + 8).setZero();
   zu_.segment<8>(XN + 8).setZero();

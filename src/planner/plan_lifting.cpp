@@ -15,17 +15,39 @@ Eigen::Vector3d SagittalFrame::lateral() const {
   return Eigen::Vector3d(-std::sin(yaw_rad), std::cos(yaw_rad), 0.0);
 }
 
+namespace {
+// Why `plan` (nx states, nu inputs, `intervals` of its problem) cannot be lifted in `frame`,
+// or nullptr.
+const char* unliftable(const PlanarPlan& plan, int nx, int nu, int intervals,
+                       const SagittalFrame& frame) {
+  if (!plan.ok()) return "the plan is not solved";
+  const int K = plan.numIntervals();
+  if (K < 1 || plan.x.rows() != nx || plan.x.cols() != K + 1 || plan.u.rows() != nu ||
+      plan.t.size() != K + 1 || static_cast<int>(plan.slip.size()) != K || intervals != K)
+    return "plan and problem sizes disagree";
+  if (!frame.origin_W.allFinite() || !std::isfinite(frame.yaw_rad)) return "frame not finite";
+  return nullptr;
+}
+
+// `out` sized for K intervals of `model`'s states and inputs, zero-filled.
+void resizeTrajectory(int K, NmpcModel model, NmpcTrajectory& out) {
+  const bool trbo = model == NmpcModel::Trbo1d;
+  const int nx = trbo ? trbo1d::kNx : trb::kNx, nu = trbo ? trbo1d::kNu : trb::kNu;
+  out.t.resize(static_cast<std::size_t>(K + 1));
+  out.x.assign(static_cast<std::size_t>(K + 1), Eigen::VectorXd::Zero(nx));
+  out.u.assign(static_cast<std::size_t>(K), Eigen::VectorXd::Zero(nu));
+  out.modes.assign(static_cast<std::size_t>(K), StageMode{});
+}
+}  // namespace
+
 std::string liftScootingPlan(const ScootingPlan& plan, const ScootingProblem& problem,
                              const SagittalFrame& frame, NmpcModel model, double t0_s,
                              NmpcTrajectory& out) {
   namespace sg = sagittal;
-  if (!plan.ok()) return "the plan is not solved";
+  if (const char* why = unliftable(plan, sg::kNx, sg::kNu, problem.numIntervals(), frame))
+    return why;
   const int K = plan.numIntervals();
-  if (K < 1 || plan.x.rows() != sg::kNx || plan.x.cols() != K + 1 || plan.u.rows() != sg::kNu ||
-      plan.t.size() != K + 1 || static_cast<int>(plan.slip.size()) != K ||
-      static_cast<int>(plan.on_object.size()) != K || problem.numIntervals() != K)
-    return "plan and problem sizes disagree";
-  if (!frame.origin_W.allFinite() || !std::isfinite(frame.yaw_rad)) return "frame not finite";
+  if (static_cast<int>(plan.on_object.size()) != K) return "plan and problem sizes disagree";
   const bool trbo = model == NmpcModel::Trbo1d;
   const TrbParams& p = problem.params;
   const Eigen::Vector3d h = frame.heading(), l = frame.lateral(), ez = Eigen::Vector3d::UnitZ();
@@ -37,12 +59,8 @@ std::string liftScootingPlan(const ScootingPlan& plan, const ScootingProblem& pr
   for (int i = 0; i < 2; ++i)
     lateral_m[i] = stance[trb::wheelPos(i) + 1] - stance[trb::kTorsoPos + 1];
 
-  const int nq = trbo ? trbo1d::kNq : trb::kNq, nx = 2 * nq;
-  const int nu = trbo ? trbo1d::kNu : trb::kNu;
-  out.t.resize(static_cast<std::size_t>(K + 1));
-  out.x.assign(static_cast<std::size_t>(K + 1), Eigen::VectorXd::Zero(nx));
-  out.u.assign(static_cast<std::size_t>(K), Eigen::VectorXd::Zero(nu));
-  out.modes.assign(static_cast<std::size_t>(K), StageMode{});
+  const int nq = trbo ? trbo1d::kNq : trb::kNq;
+  resizeTrajectory(K, model, out);
   for (int k = 0; k <= K; ++k) {
     out.t[static_cast<std::size_t>(k)] = t0_s + plan.t[k];
     const auto xs = plan.x.col(k);
@@ -122,13 +140,10 @@ std::string liftLateralSlidePlan(const LateralSlidePlan& plan, const LateralSlid
                                  const SagittalFrame& frame, NmpcModel model, double t0_s,
                                  NmpcTrajectory& out) {
   namespace fr = frontal;
-  if (!plan.ok()) return "the plan is not solved";
+  if (const char* why = unliftable(plan, fr::kNx, fr::kNu, problem.numIntervals(), frame))
+    return why;
   const int K = plan.numIntervals();
-  if (K < 1 || plan.x.rows() != fr::kNx || plan.x.cols() != K + 1 || plan.u.rows() != fr::kNu ||
-      plan.t.size() != K + 1 || static_cast<int>(plan.slip.size()) != K ||
-      static_cast<int>(plan.slip_direction.size()) != K || problem.numIntervals() != K)
-    return "plan and problem sizes disagree";
-  if (!frame.origin_W.allFinite() || !std::isfinite(frame.yaw_rad)) return "frame not finite";
+  if (static_cast<int>(plan.slip_direction.size()) != K) return "plan and problem sizes disagree";
   const bool trbo = model == NmpcModel::Trbo1d;
   const TrbParams& p = problem.params;
   const Eigen::Vector3d h = frame.heading(), l = frame.lateral(), ez = Eigen::Vector3d::UnitZ();
@@ -140,12 +155,8 @@ std::string liftLateralSlidePlan(const LateralSlidePlan& plan, const LateralSlid
   for (int i = 0; i < 2; ++i) along_m[i] = stance[trb::wheelPos(i)] - stance[trb::kTorsoPos];
   const int ow = problem.object_wheel == 0 ? 0 : 1;
 
-  const int nq = trbo ? trbo1d::kNq : trb::kNq, nx = 2 * nq;
-  const int nu = trbo ? trbo1d::kNu : trb::kNu;
-  out.t.resize(static_cast<std::size_t>(K + 1));
-  out.x.assign(static_cast<std::size_t>(K + 1), Eigen::VectorXd::Zero(nx));
-  out.u.assign(static_cast<std::size_t>(K), Eigen::VectorXd::Zero(nu));
-  out.modes.assign(static_cast<std::size_t>(K), StageMode{});
+  const int nq = trbo ? trbo1d::kNq : trb::kNq;
+  resizeTrajectory(K, model, out);
   for (int k = 0; k <= K; ++k) {
     out.t[static_cast<std::size_t>(k)] = t0_s + plan.t[k];
     const auto xf = plan.x.col(k);

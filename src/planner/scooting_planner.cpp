@@ -14,25 +14,6 @@ namespace pedi {
 namespace {
 bool finite(double v) { return std::isfinite(v); }
 
-void fillPlan(const ScootingTranscription& tr, const Eigen::VectorXd& z, ScootingPlan& plan) {
-  const int N = tr.N();
-  plan.t.resize(N + 1);
-  plan.x.resize(14, N + 1);
-  plan.u.resize(6, N);
-  double t = 0.0;
-  for (int k = 0; k <= N; ++k) {
-    plan.t[k] = t;
-    plan.x.col(k) = z.segment<14>(tr.stateIndex(k));
-    if (k < N) {
-      plan.u.col(k) = z.segment<6>(tr.inputIndex(k));
-      t += tr.dt(k);
-    }
-  }
-  plan.slip = tr.slip();
-  plan.on_object = tr.onObject();
-  plan.displacement_m = plan.x(sagittal::kObjectX, N) - plan.x(sagittal::kObjectX, 0);
-  plan.cost = tr.cost(z.data());
-}
 }  // namespace
 
 std::string ScootingPlanner::validate(const ScootingProblem& pr) {
@@ -87,22 +68,12 @@ ScootingPlan ScootingPlanner::plan(const ScootingProblem& problem,
   }
   try {
     const ScootingTranscription tr(problem);
-    Eigen::VectorXd z0 = tr.initialGuess();
-    if (warm_start != nullptr && warm_start->numIntervals() == tr.N() &&
-        warm_start->x.cols() == tr.N() + 1 && warm_start->x.allFinite() &&
-        warm_start->u.allFinite()) {
-      for (int k = 0; k <= tr.N(); ++k) {
-        z0.segment<14>(tr.stateIndex(k)) = warm_start->x.col(k);
-        if (k < tr.N()) z0.segment<6>(tr.inputIndex(k)) = warm_start->u.col(k);
-      }
-      z0.segment<14>(0) = problem.x_init;
+    detail::solvePlan(tr, warm_start, options_, plan);
+    if (plan.x.cols() == tr.N() + 1) {
+      plan.slip = tr.slip();
+      plan.on_object = tr.onObject();
+      plan.displacement_m = plan.x(sagittal::kObjectX, tr.N()) - plan.x(sagittal::kObjectX, 0);
     }
-    const detail::CollocationSolve sol = detail::solveWithIpopt(tr, z0, options_);
-    plan.status = sol.status;
-    plan.message = sol.message;
-    plan.iterations = sol.iterations;
-    plan.max_violation = sol.max_violation;
-    if (sol.z.size() == tr.numVariables()) fillPlan(tr, sol.z, plan);
   } catch (const std::exception& e) {
     plan.status = PlannerStatus::SolverError;
     plan.message = std::string("exception: ") + e.what();

@@ -50,17 +50,8 @@ ScootingTranscription::ScootingTranscription(const ScootingProblem& problem)
     zu_[X + sg::kPitch] = L.pitch_max;
     zl_[X + sg::kVel + sg::kTorsoX] = -L.torso_speed_max;
     zu_[X + sg::kVel + sg::kTorsoX] = L.torso_speed_max;
-    const int vo = X + sg::kVel + sg::kObjectX;
-    if (!slip_[k - 1]) {
-      zl_[vo] = zu_[vo] = 0.0;
-    } else if (slip_dir_[k - 1] > 0) {
-      zl_[vo] = 0.0;
-      zu_[vo] = L.object_speed_max;
-    } else {
-      zl_[vo] = -L.object_speed_max;
-      zu_[vo] = 0.0;
-    }
   }
+  boundObjectRate(sg::kVel + sg::kObjectX, sched, L.object_speed_max);
   const int XN = stateIndex(N_);
   zl_.segment<7>(XN + 7).setZero();
   zu_.segment<7>(XN + 7).setZero();

@@ -5,7 +5,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "nlp_finite_differences.hpp"
+#include "nlp_checks.hpp"
 #include "pedi/model/trb_index.hpp"
 #include "pedi/planner/frontal_hip_roll_torque.hpp"
 #include "pedi/planner/lateral_slide_transcription.hpp"
@@ -31,13 +31,7 @@ TEST(LateralSlideTranscription, SizesAndPattern) {
   int coulomb = 0;
   for (bool s : tr.slip()) coulomb += s ? 1 : 2;
   EXPECT_EQ(tr.numConstraints(), 22 * tr.N() + coulomb + 5 * tr.N() + 2);
-  for (int i = 0; i < tr.numJacobianNonZeros(); ++i) {
-    EXPECT_GE(tr.jacobianRows()[i], 0);
-    EXPECT_LT(tr.jacobianRows()[i], tr.numConstraints());
-    EXPECT_LT(tr.jacobianCols()[i], tr.numVariables());
-  }
-  for (int i = 0; i < tr.numHessianNonZeros(); ++i)
-    EXPECT_GE(tr.hessianRows()[i], tr.hessianCols()[i]);
+  EXPECT_EQ(pedi::test::patternErrors(tr), 0);
 }
 
 TEST(LateralSlideTranscription, ConstraintJacobianMatchesCentralDifferences) {

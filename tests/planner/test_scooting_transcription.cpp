@@ -1,7 +1,7 @@
 // The scooting NLP's derivatives against central finite differences.
 #include <gtest/gtest.h>
 
-#include "nlp_finite_differences.hpp"
+#include "nlp_checks.hpp"
 #include "pedi/planner/scooting_transcription.hpp"
 
 namespace {
@@ -14,13 +14,7 @@ TEST(ScootingTranscription, SizesAndPattern) {
   const ScootingTranscription tr(pr);
   EXPECT_EQ(tr.N(), 25);
   EXPECT_EQ(tr.numVariables(), 20 * 25 + 14);
-  for (int i = 0; i < tr.numJacobianNonZeros(); ++i) {
-    EXPECT_GE(tr.jacobianRows()[i], 0);
-    EXPECT_LT(tr.jacobianRows()[i], tr.numConstraints());
-    EXPECT_LT(tr.jacobianCols()[i], tr.numVariables());
-  }
-  for (int i = 0; i < tr.numHessianNonZeros(); ++i)
-    EXPECT_GE(tr.hessianRows()[i], tr.hessianCols()[i]);
+  EXPECT_EQ(pedi::test::patternErrors(tr), 0);
 }
 
 TEST(ScootingTranscription, ConstraintJacobianMatchesCentralDifferences) {

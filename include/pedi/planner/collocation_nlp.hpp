@@ -15,6 +15,7 @@
 
 #include "pedi/generated/param_layout.hpp"
 #include "pedi/model/trb_params.hpp"
+#include "pedi/planner/slide_phase.hpp"
 
 namespace pedi {
 
@@ -102,6 +103,9 @@ class CollocationNlp {
   int addHessian(int row, int col);
   /// The 2 nq defect rows of interval k and their Jacobian pattern.
   void addDynamicsRows(int k);
+  /// Bounds of the object's rate x[object_rate] at knots 1..N from the schedule (eq. 20): 0 after
+  /// a stick interval, within [0, v_max] along the slip direction after a slip interval.
+  void boundObjectRate(int object_rate, const IntervalSchedule& schedule, double v_max);
   /// The Hessian pattern of the dynamics and the regularisation; call once, after the last
   /// addDynamicsRows and after setting `regularisation_`, before the task's Hessian slots.
   void addBaseHessian();

@@ -4,14 +4,15 @@
 // (pedi/planner/collocation_nlp.hpp), one wheel on the object, the other on the ground.
 //
 // Variables z = [x_0, u_0, ..., u_{N-1}, x_N] (16 + 9 per interval, 16 last).
-// Bounds: x_0 = x_init, rest at x_N with x_init's torso height and roll; the ground wheel's (y, z) and the object wheel's z fixed
-// (neither wheel can slide sideways; the object's top is flat); stick: ydot_o(t_{k+1}) = 0,
-// slip: 0 <= d ydot_o <= v_o,max; |roll|, |ydot_t|; |f_y|, |f_z| per leg, lambda_z per wheel.
-// Rows per interval: dynamics (16), friction cones |lambda_y| <= mu lambda_z of both wheels (4),
-// Coulomb law of the object-ground contact with N = lambda_z,object wheel + m_o g (2 stick /
-// 1 slip), hip-roll torque |tau_i| <= tau_max of both legs (2, the only nonlinear task rows).
-// Rows per knot k >= 1: the object wheel moves with the object, ydot_w - ydot_o = 0 (1); leg box
-// y_w - y_t and z_t - z_w per wheel (4). One row per slip phase: y_o(end) - y_o(start) = d D.
+// Bounds: x_0 = x_init, rest at x_N with x_init's torso height and roll; the ground wheel's (y, z)
+// and the object wheel's z fixed (neither wheel can slide sideways; the object's top is flat);
+// stick: ydot_o(t_{k+1}) = 0, slip: 0 <= d ydot_o <= v_o,max; |roll|, |ydot_t|; |f_y|, |f_z| per
+// leg, lambda_z per wheel. Rows per interval: dynamics (16), friction cones |lambda_y| <= mu
+// lambda_z of both wheels (4), Coulomb law of the object-ground contact with N = lambda_z,object
+// wheel + m_o g (2 stick / 1 slip), hip-roll torque |tau_i| <= tau_max of both legs (2, the only
+// nonlinear task rows). Rows per knot k >= 1: the object wheel moves with the object, ydot_w -
+// ydot_o = 0 (1); leg box y_w - y_t and z_t - z_w per wheel (4). One row per slip phase: y_o(end) -
+// y_o(start) = d D.
 #include <Eigen/Core>
 #include <vector>
 

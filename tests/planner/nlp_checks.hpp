@@ -1,5 +1,6 @@
 #pragma once
-// Central-difference checks of a planner NLP's derivatives (any CollocationNlp).
+// Checks of a planner NLP (any CollocationNlp): its sparsity pattern, and its derivatives
+// against central differences.
 #include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
@@ -20,6 +21,18 @@ inline Eigen::VectorXd perturbedGuess(const CollocationNlp& nlp, unsigned seed, 
   for (int i = 0; i < z.size(); ++i)
     z[i] += (i % stride < nlp.nx() ? state_sigma : input_sigma) * n(rng);
   return z;
+}
+
+/// Jacobian entries outside the rows / columns plus Hessian entries above the diagonal.
+inline int patternErrors(const CollocationNlp& nlp) {
+  int bad = 0;
+  for (int i = 0; i < nlp.numJacobianNonZeros(); ++i) {
+    const int r = nlp.jacobianRows()[i], c = nlp.jacobianCols()[i];
+    bad += (r < 0 || r >= nlp.numConstraints() || c < 0 || c >= nlp.numVariables()) ? 1 : 0;
+  }
+  for (int i = 0; i < nlp.numHessianNonZeros(); ++i)
+    bad += nlp.hessianRows()[i] < nlp.hessianCols()[i] ? 1 : 0;
+  return bad;
 }
 
 /// Largest |analytic - central difference| over the constraint Jacobian's entries.
