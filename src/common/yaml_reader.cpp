@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 
@@ -57,6 +58,20 @@ Eigen::VectorXd YamlReader::vector(const YAML::Node& n, const std::string& key) 
   return v;
 }
 
+void YamlReader::checkKeys(const YAML::Node& map, const std::string& prefix) const {
+  std::set<std::string> seen;
+  for (const auto& kv : map) {
+    const YAML::Mark mark = kv.first.Mark();
+    const std::string where = " (line " + std::to_string(mark.line + 1) + ")";
+    if (!kv.first.IsScalar()) {
+      fail(prefix.empty() ? "<document>" : prefix, "a key is a list or map, not a name" + where);
+    }
+    const std::string& key = kv.first.Scalar();
+    const std::string full = prefix.empty() ? key : prefix + "." + key;
+    if (!seen.insert(key).second) fail(full, "duplicate key" + where);
+  }
+}
+
 YAML::Node YamlReader::loadDocument(const std::string& text, const std::string& section) const {
   YAML::Node parsed;
   try {
@@ -65,6 +80,7 @@ YAML::Node YamlReader::loadDocument(const std::string& text, const std::string& 
     throw std::invalid_argument(name_ + ": YAML parse error: " + e.what());
   }
   const YAML::Node& root = parsed;  // const: looking `section` up must not add it
+  if (root.IsMap()) checkKeys(root, "");
   const YAML::Node map = root.IsMap() && root.size() == 1 && root[section] ? root[section] : root;
   if (!map.IsNull() && !map.IsMap()) {
     throw std::invalid_argument(name_ + ": the YAML document is not a map");

@@ -2,8 +2,10 @@
 // Reading a config struct from YAML (internal to the library, shared by WbcConfig and
 // NmpcConfig): a table of keys, each with the setter of one member, applied to a YAML map.
 // Every error is a std::invalid_argument "<Config>: key '<key>': <what>" (keys of a nested
-// section are named "section.key"), so that all configs fail alike on unknown keys, wrong types
-// and wrong vector lengths.
+// section are named "section.key"), so that all configs fail alike on unknown keys, duplicate
+// keys, keys that are not plain names, wrong node types and wrong vector lengths. yaml-cpp
+// itself keeps every pair of a map with a repeated key and throws its own exception types on
+// conversions, hence the checks here.
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
@@ -45,8 +47,12 @@ class YamlReader {
     fail(key, "expected one of " + names + ", got '" + s + "'");
   }
 
+  /// Throws unless every key of `map` is a scalar that appears once (`prefix` names the map in
+  /// the message; empty for the document).
+  void checkKeys(const YAML::Node& map, const std::string& prefix) const;
+
   /// Parses a document. An empty document is an empty map; a document whose only top-level key
-  /// is `section` is that section's map.
+  /// is `section` is that section's map. Duplicate or non-scalar top-level keys throw.
   YAML::Node loadDocument(const std::string& text, const std::string& section) const;
   /// The text of a file; names the file when it cannot be read.
   std::string readFile(const std::string& path) const;
@@ -116,8 +122,9 @@ class YamlKeyTable {
              const std::string& prefix = "") const {
     if (map.IsNull()) return;
     if (!map.IsMap()) r.fail(prefix.empty() ? "<document>" : prefix, "expected a map of keys");
+    r.checkKeys(map, prefix);
     for (const auto& kv : map) {
-      const std::string key = kv.first.as<std::string>();
+      const std::string& key = kv.first.Scalar();
       const std::string full = prefix.empty() ? key : prefix + "." + key;
       const auto it = setters_.find(key);
       if (it == setters_.end()) r.fail(full, "unknown key");

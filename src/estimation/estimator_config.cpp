@@ -18,6 +18,9 @@ bool nonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
 void StateEstimatorConfig::validate() const {
   require(!base_frame.empty(), "base_frame must not be empty");
   require(!wheel_frames[0].empty() && !wheel_frames[1].empty(), "wheel_frames must not be empty");
+  require(wheel_frames[0] != wheel_frames[1], "wheel_frames: the two wheels must differ");
+  require(wheel_frames[0] != base_frame && wheel_frames[1] != base_frame,
+          "wheel_frames: a wheel frame must not be the base frame");
   require(positive(wheel_radius_m), "wheel_radius_m must be positive");
   require(std::isfinite(ground_height_m), "ground_height_m must be finite");
   require(positive(rate_hz), "rate_hz must be positive");

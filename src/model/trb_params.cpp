@@ -148,6 +148,9 @@ void TrbParams::validate() const {
     if (!abad_point_B[i].allFinite() || !std::isfinite(wheel_lateral_offset_m[i]))
       throw std::invalid_argument("TrbParams: hip geometry of leg " + std::to_string(i) +
                                   " is not finite");
+    if (!wheel_centre_stance_B[i].allFinite())
+      throw std::invalid_argument("TrbParams: wheel_centre_stance_B[" + std::to_string(i) +
+                                  "] is not finite");
   }
   if (!torso_com_in_base.allFinite())
     throw std::invalid_argument("TrbParams: torso_com_in_base is not finite");

@@ -52,6 +52,8 @@ const char* toString(NmpcStatus s) {
       return "InvalidSchedule";
     case NmpcStatus::NotPrepared:
       return "NotPrepared";
+    case NmpcStatus::CommandOutOfLimits:
+      return "CommandOutOfLimits";
   }
   return "Unknown";
 }
@@ -140,6 +142,7 @@ Nmpc::Nmpc(const TrbParams& params, const NmpcConfig& config) : params_(params),
   plan_x_ = sol_.x;
   plan_u_ = sol_.u;
   guess_.resize(P);
+  stage0_rows_.setZero(model_->maxInequalities(0));
 }
 
 Nmpc::~Nmpc() = default;
@@ -390,6 +393,48 @@ void Nmpc::fallback(NmpcStatus status, const char* why) {
   prepared_ = false;
 }
 
+NmpcStatus Nmpc::checkCommand(const Eigen::Ref<const VectorXd>& x0, const char** why) {
+  const ocp::OcpSolution& s = solver_->solution();
+  const int N = cfg_.horizon;
+  for (int k = 0; k <= N; ++k) {
+    if (!s.x[k].allFinite() || (k < N && !s.u[k].allFinite())) {
+      *why = "the solver's trajectory is not finite";
+      return NmpcStatus::NumericalFailure;
+    }
+  }
+  const NmpcLimits& L = cfg_.limits;
+  // The slack: what an accepted iterate may violate, plus rounding relative to the limit.
+  const auto slack = [&](double limit) {
+    return cfg_.accept_primal_residual + 1e-6 * std::max(1.0, limit);
+  };
+  const double f_max = L.leg_force_max + slack(L.leg_force_max);
+  const double t_max = L.wheel_torque_max + slack(L.wheel_torque_max);
+  for (int k = 0; k < N; ++k) {
+    for (int i = 0; i < 2; ++i) {
+      if (!(s.u[k].segment<3>(trb::legForce(i)).cwiseAbs().maxCoeff() <= f_max)) {
+        *why = "a leg force exceeds limits.leg_force_max";
+        return NmpcStatus::CommandOutOfLimits;
+      }
+      if (!(std::abs(s.u[k][trb::wheelTorque(i)]) <= t_max)) {
+        *why = "a wheel torque exceeds limits.wheel_torque_max";
+        return NmpcStatus::CommandOutOfLimits;
+      }
+    }
+  }
+  // u_0 is applied at x0: its contact-force rows (rows <= 0) hold there.
+  const int n0 = model_->numInequalities(0);
+  auto g0 = stage0_rows_.head(n0);
+  if (n0 > 0 && !model_->inequalities(0, x0, s.u[0], g0, no_jacobian_, no_jacobian_, false)) {
+    *why = "the contact force rows could not be evaluated";
+    return NmpcStatus::NumericalFailure;
+  }
+  if (n0 > 0 && !(g0.maxCoeff() <= slack(L.lambda_z_max))) {
+    *why = "u0's contact force is outside the friction pyramid or limits.lambda_z_max";
+    return NmpcStatus::CommandOutOfLimits;
+  }
+  return NmpcStatus::Solved;
+}
+
 // ---------------------------------------------------------------------------------------------
 const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const NmpcReference& ref,
                                 const ContactSchedule& schedule) {
@@ -410,29 +455,40 @@ const NmpcSolution& Nmpc::solve(const Eigen::Ref<const VectorXd>& x0, const Nmpc
     const bool warm = sol_.stats.warm_started;
     const ocp::SolverStatus s = solver_->solve();
     const ocp::SolverStats& st = solver_->stats();
-    bool finite = true;
-    for (const auto& v : solver_->solution().u) finite = finite && v.allFinite();
+    const char* unsafe = "";
+    const NmpcStatus command = s == ocp::SolverStatus::Solved ||
+                                       s == ocp::SolverStatus::MaxIterations ||
+                                       s == ocp::SolverStatus::TimeLimit
+                                   ? checkCommand(x0, &unsafe)
+                                   : NmpcStatus::Solved;
     switch (s) {
       case ocp::SolverStatus::Solved:
-        copySolution(NmpcStatus::Solved, "solved");
+        if (command != NmpcStatus::Solved)
+          fallback(command, unsafe);
+        else
+          copySolution(NmpcStatus::Solved, "solved");
         break;
       case ocp::SolverStatus::MaxIterations:
-        if (!finite)
-          fallback(NmpcStatus::NumericalFailure, "iteration limit with a non-finite iterate");
+        if (command == NmpcStatus::NumericalFailure)
+          fallback(command, unsafe);
         else if (!(st.primal_residual <= cfg_.accept_primal_residual))
           fallback(NmpcStatus::MaxIterations, "iteration limit: best iterate infeasible");
+        else if (command != NmpcStatus::Solved)
+          fallback(command, unsafe);
         else
           copySolution(NmpcStatus::MaxIterations, "iteration limit: best iterate");
         break;
       case ocp::SolverStatus::TimeLimit:
-        if (!finite)
-          fallback(NmpcStatus::NumericalFailure, "time limit with a non-finite iterate");
+        if (command == NmpcStatus::NumericalFailure)
+          fallback(command, unsafe);
         else if (!(st.primal_residual <= cfg_.accept_primal_residual))
           fallback(NmpcStatus::TimeLimit, "time limit: best iterate infeasible");
+        else if (command != NmpcStatus::Solved)
+          fallback(command, unsafe);
         else
           copySolution(NmpcStatus::TimeLimit, "time limit: best iterate");
         break;
-      case ocp::SolverStatus::LocalInfeasibility:
+      case ocp::SolverStatus::Infeasible:
         fallback(NmpcStatus::Infeasible, "the solver found the problem locally infeasible");
         break;
       case ocp::SolverStatus::NumericalFailure:
@@ -486,12 +542,15 @@ const NmpcSolution& Nmpc::feedback(const Eigen::Ref<const VectorXd>& x0) {
     fallback(NmpcStatus::InvalidState, "x0 has the wrong size or is not finite");
   } else {
     const ocp::SolverStatus s = solver_->feedback(x0);
-    bool finite = true;
-    for (const auto& v : solver_->solution().u) finite = finite && v.allFinite();
-    if (s == ocp::SolverStatus::Solved && finite)
-      copySolution(NmpcStatus::RtiStep, "real-time iteration");
-    else
+    const char* unsafe = "";
+    const NmpcStatus command =
+        s == ocp::SolverStatus::Solved ? checkCommand(x0, &unsafe) : NmpcStatus::NumericalFailure;
+    if (s != ocp::SolverStatus::Solved)
       fallback(NmpcStatus::NumericalFailure, "real-time iteration failed");
+    else if (command != NmpcStatus::Solved)
+      fallback(command, unsafe);
+    else
+      copySolution(NmpcStatus::RtiStep, "real-time iteration");
     sol_.stats.solver_status = s;
     sol_.stats.iterations = 1;
     sol_.stats.warm_started = true;

@@ -128,7 +128,7 @@ YamlKeyTable<NmpcConfig> configKeys() {
   using C = NmpcConfig;
   YamlKeyTable<C> t;
   t.choice<NmpcModel>("model", &C::model, {{"trb", NmpcModel::Trb}, {"trbo1d", NmpcModel::Trbo1d}});
-  t.integer("horizon", &C::horizon, 2, kIntMax);
+  t.integer("horizon", &C::horizon, 2, NmpcConfig::kMaxHorizon);
   t.number("dt", &C::dt);
   t.section("weights", &C::weights, weightKeys());
   t.section("limits", &C::limits, limitKeys());
@@ -150,10 +150,28 @@ YamlKeyTable<NmpcConfig> configKeys() {
   return t;
 }
 
+// The back ends' options with the NMPC's own max_iterations, tol and time limit, as the Nmpc
+// constructor passes them.
+template <class Options>
+void checkSolverOptions(Options o, const NmpcConfig& c, const std::string& section) {
+  o.max_iterations = c.max_iterations;
+  o.tol = c.tol;
+  o.time_limit_s = c.time_limit_s;
+  const ocp::OptionCheck r = o.check();
+  if (!r.ok()) fail(section + "." + r.field, r.what);
+}
+
 }  // namespace
 
 void NmpcConfig::validate() const {
-  if (horizon < 2) fail("horizon", "must be >= 2");
+  if (model != NmpcModel::Trb && model != NmpcModel::Trbo1d) fail("model", "must be trb or trbo1d");
+  if (backend != ocp::SolverBackend::RiccatiIpm && backend != ocp::SolverBackend::Ipopt)
+    fail("backend", "must be riccati_ipm or ipopt");
+  if (warm_start != NmpcWarmStart::Shift && warm_start != NmpcWarmStart::Keep &&
+      warm_start != NmpcWarmStart::Cold)
+    fail("warm_start", "must be shift, keep or cold");
+  if (horizon < 2 || horizon > kMaxHorizon)
+    fail("horizon", "must be in [2, " + std::to_string(kMaxHorizon) + "]");
   positive(dt, "dt");
   if (!(dare_discount > 0.0 && dare_discount <= 1.0)) fail("dare_discount", "must be in (0, 1]");
   nonNegative(terminal_scale, "terminal_scale");
@@ -218,6 +236,9 @@ void NmpcConfig::validate() const {
       {"weights.object_force", w.object_force},
   };
   for (const auto& [key, v] : input_weights) positive(v, key);
+
+  checkSolverOptions(riccati, *this, "riccati");
+  checkSolverOptions(ipopt, *this, "ipopt");
 }
 
 NmpcConfig NmpcConfig::fromYamlString(const std::string& yaml) {

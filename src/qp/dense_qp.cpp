@@ -12,7 +12,20 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 bool noNan(const Eigen::VectorXd& v) { return !v.hasNaN(); }
+
+// |v| without overflow or underflow in the squares (rows of any magnitude).
+template <class V>
+double scaledNorm(const V& v) {
+  const double m = v.cwiseAbs().maxCoeff();
+  return m > 0.0 && std::isfinite(m) ? m * (v / m).norm() : m;
+}
 }  // namespace
+
+bool DenseQpSettings::valid() const {
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  return max_iterations >= 0 && positive(feasibility_tol) && positive(dependency_tol) &&
+         dependency_tol < 1.0 && positive(optimality_tol);
+}
 
 const char* toString(QpStatus status) {
   switch (status) {
@@ -80,6 +93,7 @@ DenseQpSolver::DenseQpSolver(int n, int n_eq, int n_ineq, DenseQpSettings settin
 }
 
 bool DenseQpSolver::validate(const DenseQpData& d) const {
+  if (!settings_.valid()) return false;
   if (d.H.rows() != n_ || d.H.cols() != n_ || d.g.size() != n_ || d.A_eq.rows() != n_eq_ ||
       d.A_eq.cols() != n_ || d.b_eq.size() != n_eq_ || d.C.rows() != n_ineq_ || d.C.cols() != n_ ||
       d.l.size() != n_ineq_ || d.u.size() != n_ineq_ || d.lb.size() != n_ || d.ub.size() != n_) {
@@ -90,6 +104,15 @@ bool DenseQpSolver::validate(const DenseQpData& d) const {
     return false;
   }
   if (!noNan(d.l) || !noNan(d.u) || !noNan(d.lb) || !noNan(d.ub)) return false;
+  // The factorisation reads one triangle: an asymmetric H would be solved as another matrix.
+  if (n_ > 0) {
+    const double h_max = d.H.cwiseAbs().maxCoeff();
+    for (int j = 0; j < n_; ++j) {
+      for (int i = j + 1; i < n_; ++i) {
+        if (std::abs(d.H(i, j) - d.H(j, i)) > 1e-10 * h_max) return false;
+      }
+    }
+  }
   // A lower side of +inf or an upper side of -inf is not a constraint anyone means.
   for (int i = 0; i < n_ineq_; ++i) {
     if (d.l[i] == kInf || d.u[i] == -kInf) return false;
@@ -107,10 +130,11 @@ double DenseQpSolver::rowNorm(int k) const {
 }
 
 double DenseQpSolver::activeOffset(const DenseQpData& d, int id) const {
-  if (id < 0) return d.b_eq[-1 - id];
+  // Of the normalised row n_k / |n_k|.
+  if (id < 0) return d.b_eq[-1 - id] / rowNorm(id);
   const int i = id / 2;
   const bool upper = (id & 1) != 0;
-  if (id < 2 * n_ineq_) return upper ? -d.u[i] : d.l[i];
+  if (id < 2 * n_ineq_) return (upper ? -d.u[i] : d.l[i]) / rowNorm(id);
   const int j = i - n_ineq_;
   return upper ? -d.ub[j] : d.lb[j];
 }
@@ -129,14 +153,17 @@ double DenseQpSolver::slack(const DenseQpData& d, int k) const {
 }
 
 void DenseQpSolver::computeD(const DenseQpData& d, int k) {
+  // d = J' n_k / |n_k|: the iteration works on unit rows.
   if (k < 0) {
     d_.noalias() = J_.transpose() * d.A_eq.row(-1 - k).transpose();
+    d_ /= rowNorm(k);
     return;
   }
   const int i = k / 2;
   const bool upper = (k & 1) != 0;
   if (k < 2 * n_ineq_) {
     d_.noalias() = J_.transpose() * d.C.row(i).transpose();
+    d_ /= rowNorm(k);
   } else {
     d_ = J_.row(i - n_ineq_).transpose();
   }
@@ -245,8 +272,10 @@ const DenseQpResult& DenseQpSolver::solve(const DenseQpData& d) {
       return result_;
     }
   }
-  for (int i = 0; i < n_ineq_; ++i) row_norm_[i] = std::max(d.C.row(i).norm(), 1e-300);
-  for (int i = 0; i < n_eq_; ++i) row_norm_[n_ineq_ + i] = std::max(d.A_eq.row(i).norm(), 1e-300);
+  for (int i = 0; i < n_ineq_; ++i) row_norm_[i] = std::max(scaledNorm(d.C.row(i)), 1e-300);
+  for (int i = 0; i < n_eq_; ++i) {
+    row_norm_[n_ineq_ + i] = std::max(scaledNorm(d.A_eq.row(i)), 1e-300);
+  }
 
   llt_.compute(d.H);
   if (llt_.info() != Eigen::Success) {
@@ -336,7 +365,7 @@ const DenseQpResult& DenseQpSolver::solve(const DenseQpData& d) {
       finish(d, QpStatus::Solved);
       return result_;
     }
-    double sp = slack(d, p);
+    double sp = slack(d, p) / rowNorm(p);
     double up = 0.0;
     while (true) {
       if (++result_.iterations > settings_.max_iterations) {
@@ -398,9 +427,9 @@ const DenseQpResult& DenseQpSolver::solve(const DenseQpData& d) {
 }
 
 void DenseQpSolver::finish(const DenseQpData& d, QpStatus status) {
-  result_.status = status;
   result_.active_set_size = q_;
   if (status == QpStatus::InvalidInput) {
+    result_.status = status;
     result_.z.setZero();
     result_.y.setZero();
     result_.mu.setZero();
@@ -427,7 +456,7 @@ void DenseQpSolver::finish(const DenseQpData& d, QpStatus status) {
   result_.nu.setZero();
   for (int k = 0; k < q_; ++k) {
     const int id = active_[static_cast<std::size_t>(k)];
-    const double val = u_[k];
+    const double val = u_[k] / rowNorm(id);  // back from the unit row to the row as given
     if (id < 0) {
       result_.y[-1 - id] = -val;
     } else if (id < 2 * n_ineq_) {
@@ -436,34 +465,9 @@ void DenseQpSolver::finish(const DenseQpData& d, QpStatus status) {
       result_.nu[id / 2 - n_ineq_] += (id & 1) ? val : -val;
     }
   }
-  // Residuals of the KKT conditions at the returned point.
-  tmp2_.noalias() = d.H * x_;
-  result_.objective = 0.5 * x_.dot(tmp2_) + d.g.dot(x_);
-  tmp2_ += d.g;
-  tmp2_.noalias() += d.A_eq.transpose() * result_.y;
-  tmp2_.noalias() += d.C.transpose() * result_.mu;
-  tmp2_ += result_.nu;
-  result_.dual_residual = n_ > 0 ? tmp2_.lpNorm<Eigen::Infinity>() : 0.0;
-  double primal = 0.0;
-  double compl_ = 0.0;
-  for (int i = 0; i < n_eq_; ++i) {
-    primal = std::max(primal, std::abs(d.A_eq.row(i).dot(x_) - d.b_eq[i]));
-  }
-  for (int i = 0; i < n_ineq_; ++i) {
-    const double cx = d.C.row(i).dot(x_);
-    primal = std::max({primal, d.l[i] - cx, cx - d.u[i]});
-    const double m = result_.mu[i];
-    if (m > 0.0) compl_ = std::max(compl_, std::abs(m * (d.u[i] - cx)));
-    if (m < 0.0) compl_ = std::max(compl_, std::abs(m * (cx - d.l[i])));
-  }
-  for (int j = 0; j < n_; ++j) {
-    primal = std::max({primal, d.lb[j] - x_[j], x_[j] - d.ub[j]});
-    const double m = result_.nu[j];
-    if (m > 0.0) compl_ = std::max(compl_, std::abs(m * (d.ub[j] - x_[j])));
-    if (m < 0.0) compl_ = std::max(compl_, std::abs(m * (x_[j] - d.lb[j])));
-  }
-  result_.primal_residual = primal;
-  result_.complementarity = compl_;
+  const bool confirmed = kktHolds(d);
+  if (status == QpStatus::Solved && !confirmed) status = QpStatus::NumericalFailure;
+  result_.status = status;
 
   if (status == QpStatus::Solved) {
     num_warm_ = 0;
@@ -474,6 +478,67 @@ void DenseQpSolver::finish(const DenseQpData& d, QpStatus status) {
   } else {
     num_warm_ = 0;
   }
+}
+
+// Fills the residuals of the result and says whether they would confirm a solution (the tolerances
+// of DenseQpSolver::solve()); NaN anywhere fails.
+bool DenseQpSolver::kktHolds(const DenseQpData& d) {
+  const Eigen::VectorXd& x = result_.z;
+  auto work = tmp_.head(n_);
+  // Stationarity, with the size of its largest term as the scale.
+  tmp2_.noalias() = d.H * x;
+  double scale = n_ > 0 ? tmp2_.lpNorm<Eigen::Infinity>() : 0.0;
+  result_.objective = 0.5 * x.dot(tmp2_) + d.g.dot(x);
+  tmp2_ += d.g;
+  work.noalias() = d.A_eq.transpose() * result_.y;
+  tmp2_ += work;
+  if (n_ > 0) {
+    scale = std::max({scale, d.g.lpNorm<Eigen::Infinity>(), work.lpNorm<Eigen::Infinity>(),
+                      result_.nu.lpNorm<Eigen::Infinity>()});
+  }
+  work.noalias() = d.C.transpose() * result_.mu;
+  tmp2_ += work;
+  tmp2_ += result_.nu;
+  if (n_ > 0) scale = std::max(scale, work.lpNorm<Eigen::Infinity>());
+  result_.dual_residual = n_ > 0 ? tmp2_.lpNorm<Eigen::Infinity>() : 0.0;
+
+  // Primal violation and complementarity: raw for the result, per unit row for the check.
+  double primal = 0.0, compl_ = 0.0, primal_unit = 0.0, gap_unit = 0.0;
+  const auto side = [&](double m, double upper_slack, double lower_slack, double norm) {
+    if (m > 0.0) {
+      compl_ = std::max(compl_, std::abs(m * upper_slack));
+      gap_unit = std::max(gap_unit, std::abs(upper_slack) / norm);
+    }
+    if (m < 0.0) {
+      compl_ = std::max(compl_, std::abs(m * lower_slack));
+      gap_unit = std::max(gap_unit, std::abs(lower_slack) / norm);
+    }
+  };
+  for (int i = 0; i < n_eq_; ++i) {
+    const double r = std::abs(d.A_eq.row(i).dot(x) - d.b_eq[i]);
+    primal = std::max(primal, r);
+    primal_unit = std::max(primal_unit, r / row_norm_[n_ineq_ + i]);
+  }
+  for (int i = 0; i < n_ineq_; ++i) {
+    const double cx = d.C.row(i).dot(x);
+    const double v = std::max(d.l[i] - cx, cx - d.u[i]);
+    primal = std::max(primal, v);
+    primal_unit = std::max(primal_unit, v / row_norm_[i]);
+    side(result_.mu[i], d.u[i] - cx, cx - d.l[i], row_norm_[i]);
+  }
+  for (int j = 0; j < n_; ++j) {
+    const double v = std::max(d.lb[j] - x[j], x[j] - d.ub[j]);
+    primal = std::max(primal, v);
+    primal_unit = std::max(primal_unit, v);
+    side(result_.nu[j], d.ub[j] - x[j], x[j] - d.lb[j], 1.0);
+  }
+  result_.primal_residual = primal;
+  result_.complementarity = compl_;
+
+  const double feas =
+      settings_.feasibility_tol * std::max(1.0, n_ > 0 ? x.lpNorm<Eigen::Infinity>() : 0.0);
+  return primal_unit <= feas && gap_unit <= feas &&
+         result_.dual_residual <= settings_.optimality_tol * (1.0 + scale);
 }
 
 }  // namespace pedi

@@ -453,7 +453,8 @@ struct IpoptOcpSolver::Impl {
   SolverStatus solve() {
     const auto t0 = std::chrono::steady_clock::now();
     st = SolverStats{};
-    if (prob.check() != ProblemCheck::Ok) return status = SolverStatus::InvalidInput;
+    if (prob.check() != ProblemCheck::Ok || !opt.check().ok())
+      return status = SolverStatus::InvalidInput;
     try {
       Ipopt::OptionsList& o = *app->Options();
       o.SetIntegerValue("print_level", opt.print_level);
@@ -461,6 +462,10 @@ struct IpoptOcpSolver::Impl {
       o.SetIntegerValue("max_iter", opt.max_iterations);
       o.SetNumericValue("max_cpu_time", opt.time_limit_s);
       o.SetNumericValue("tol", opt.tol);
+      // Ipopt's own defaults accept unscaled violations up to 1e-4: hold them to tol as well,
+      // so that Solved means what stats() reports (the dual test stays Ipopt's scaled one).
+      o.SetNumericValue("constr_viol_tol", opt.tol);
+      o.SetNumericValue("compl_inf_tol", opt.tol);
       o.SetNumericValue("bound_relax_factor", opt.bound_relax_factor);
       o.SetStringValue("linear_solver", opt.linear_solver);
       const bool exact = opt.exact_hessian && prob.model().hasConstraintHessian();
@@ -483,8 +488,10 @@ struct IpoptOcpSolver::Impl {
       const Ipopt::ApplicationReturnStatus r = app->OptimizeTNLP(nlp);
       switch (r) {
         case Ipopt::Solve_Succeeded:
-        case Ipopt::Solved_To_Acceptable_Level:
           status = SolverStatus::Solved;
+          break;
+        case Ipopt::Solved_To_Acceptable_Level:  // a looser tolerance than tol: not Solved
+          status = SolverStatus::MaxIterations;
           break;
         case Ipopt::Maximum_Iterations_Exceeded:
           status = SolverStatus::MaxIterations;
@@ -493,7 +500,7 @@ struct IpoptOcpSolver::Impl {
           status = SolverStatus::TimeLimit;
           break;
         case Ipopt::Infeasible_Problem_Detected:
-          status = SolverStatus::LocalInfeasibility;
+          status = SolverStatus::Infeasible;
           break;
         case Ipopt::Invalid_Problem_Definition:
         case Ipopt::Invalid_Option:
@@ -549,6 +556,20 @@ struct IpoptOcpSolver::Impl {
     }
   }
 };
+
+OptionCheck IpoptOcpOptions::check() const {
+  const OptionCheck common = CommonSolverOptions::check();
+  if (!common.ok()) return common;
+  if (print_level < 0 || print_level > 12) return {"print_level", "must be in [0, 12]"};
+  if (linear_solver.empty()) return {"linear_solver", "must name a linear solver"};
+  if (!(std::isfinite(bound_relax_factor) && bound_relax_factor >= 0.0))
+    return {"bound_relax_factor", "must be finite and >= 0"};
+  if (!(std::isfinite(warm_start_bound_push) && warm_start_bound_push > 0.0))
+    return {"warm_start_bound_push", "must be finite and > 0"};
+  if (!(std::isfinite(warm_start_mult_bound_push) && warm_start_mult_bound_push > 0.0))
+    return {"warm_start_mult_bound_push", "must be finite and > 0"};
+  return {};
+}
 
 IpoptOcpSolver::IpoptOcpSolver(OcpProblem& problem, const Options& options)
     : impl_(std::make_unique<Impl>(problem, options)) {}

@@ -15,8 +15,12 @@ namespace pedi {
 
 namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
-constexpr int kRowsPerWheel = 5;  // 4 pyramid faces + the normal-force range
-constexpr int kMaxTaskRows = 18;  // torso linear + angular, 2 x (wheel centre + contact point)
+constexpr int kRowsPerWheel = 5;    // 4 pyramid faces + the normal-force range
+constexpr int kMaxTaskRows = 18;    // torso linear + angular, 2 x (wheel centre + contact point)
+constexpr double kLimitTol = 1e-6;  // relative slack of checkCommand() (the QP's is ~1e-9)
+
+// Upper limit `limit` with the slack of checkCommand().
+double withSlack(double limit) { return limit + kLimitTol * std::max(1.0, std::abs(limit)); }
 
 bool finite3(const Eigen::Vector3d& v) { return v.allFinite(); }
 }  // namespace
@@ -29,6 +33,8 @@ const char* toString(WbcStatus status) {
       return "InvalidInput";
     case WbcStatus::QpFailed:
       return "QpFailed";
+    case WbcStatus::CommandOutOfLimits:
+      return "CommandOutOfLimits";
   }
   return "Unknown";
 }
@@ -171,6 +177,36 @@ struct Wbc::Impl {
     cmd.qdd.setZero();
     for (auto& f : cmd.force) f.setZero();
     cmd.dynamics_residual = 0.0;
+  }
+
+  // Whether the command about to be handed out is finite and inside every limit of the QP.
+  bool commandWithinLimits(const WbcReference& r) const {
+    if (!cmd.tau.allFinite() || !cmd.qdd.allFinite() || !std::isfinite(cmd.dynamics_residual))
+      return false;
+    for (int j = 0; j < nj; ++j) {
+      if (!(std::abs(cmd.tau[j]) <= withSlack(tau_limit[j]))) return false;
+    }
+    for (int i = 0; i < 2; ++i) {
+      const auto iu = static_cast<std::size_t>(i);
+      const Eigen::Vector3d& f = cmd.force[iu];
+      if (!f.allFinite()) return false;
+      const WbcWheelReference& wr = r.wheels[iu];
+      if (wr.mode == ContactMode::Swing) {
+        if (!(f.cwiseAbs().maxCoeff() <= withSlack(0.0))) return false;
+        continue;
+      }
+      const Eigen::Matrix3d& F = frames[iu];
+      const double fn = F.col(2).dot(f);
+      if (!(fn >= -withSlack(-cfg.normal_force_min_N) && fn <= withSlack(cfg.normal_force_max_N)))
+        return false;
+      const double mu0 = wr.mode == ContactMode::Object ? cfg.friction_object : cfg.friction_ground;
+      const double mu = cfg.friction_pyramid_inscribed ? mu0 / std::sqrt(2.0) : mu0;
+      for (int k = 0; k < 2; ++k) {
+        if (!(std::abs(F.col(k).dot(f)) - mu * fn <= withSlack(0.0) * std::max(1.0, fn)))
+          return false;
+      }
+    }
+    return true;
   }
 
   const WbcCommand& solve(const WbcState& s, const WbcReference& r) {
@@ -334,6 +370,7 @@ struct Wbc::Impl {
                             cmd.force[static_cast<std::size_t>(i)];
     }
     cmd.dynamics_residual = residual.lpNorm<Eigen::Infinity>();
+    if (!commandWithinLimits(r)) fallback(s, WbcStatus::CommandOutOfLimits);
     return cmd;
   }
 

@@ -47,7 +47,7 @@ YamlKeyTable<WbcConfig> keys() {
   t.number("normal_force_max_N", &WbcConfig::normal_force_max_N);
   t.number("torque_limit_scale", &WbcConfig::torque_limit_scale);
   t.boolean("eliminate_dynamics", &WbcConfig::eliminate_dynamics);
-  t.integer("qp_max_iterations", &WbcConfig::qp_max_iterations, 1, 1000000);
+  t.integer("qp_max_iterations", &WbcConfig::qp_max_iterations, 1, WbcConfig::kMaxQpIterations);
   t.boolean("qp_warm_start", &WbcConfig::qp_warm_start);
   t.number("fallback_joint_damping", &WbcConfig::fallback_joint_damping);
   return t;
@@ -115,9 +115,13 @@ void WbcConfig::validate() const {
   }
   pos(torque_limit_scale, "torque_limit_scale");
   nonnegS(fallback_joint_damping, "fallback_joint_damping");
-  if (qp_max_iterations < 1) fail("qp_max_iterations", "must be >= 1");
+  if (qp_max_iterations < 1 || qp_max_iterations > kMaxQpIterations)
+    fail("qp_max_iterations", "must be in [1, " + std::to_string(kMaxQpIterations) + "]");
   if (base_frame.empty()) fail("base_frame", "must not be empty");
   if (wheel_frames[0].empty() || wheel_frames[1].empty()) fail("wheel_frames", "must not be empty");
+  if (wheel_frames[0] == wheel_frames[1]) fail("wheel_frames", "the two wheels must differ");
+  if (wheel_frames[0] == base_frame || wheel_frames[1] == base_frame)
+    fail("wheel_frames", "a wheel frame must not be the base frame");
 }
 
 }  // namespace pedi

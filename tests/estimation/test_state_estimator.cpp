@@ -156,6 +156,12 @@ TEST(StateEstimator, ConfigurationIsValidatedAtConstruction) {
   throwsFor([](StateEstimatorConfig& c) { c.velocity_gate_chi2 = 0.0; });
   throwsFor([](StateEstimatorConfig& c) { c.wheel_frames[1] = "no_such_frame"; });
   throwsFor([](StateEstimatorConfig& c) { c.base_frame = "no_such_frame"; });
+  // the same wheel twice, or a wheel that is the base
+  throwsFor([](StateEstimatorConfig& c) { c.wheel_frames[1] = c.wheel_frames[0]; });
+  throwsFor([](StateEstimatorConfig& c) { c.wheel_frames[0] = c.base_frame; });
+  StateEstimatorConfig dup;
+  dup.wheel_frames[1] = dup.wheel_frames[0];
+  EXPECT_THROW(dup.validate(), std::invalid_argument);
 }
 
 TEST(StateEstimator, UpdateDoesNotAllocate) {

@@ -9,3 +9,5 @@ pedi_add_gtest(test_nmpc_config SOURCES test_nmpc_config.cpp)
 # the Riccati IPM's iterates, bitwise, against recorded values
 pedi_add_gtest(test_riccati_bitwise SOURCES test_riccati_bitwise.cpp)
 pedi_add_gtest(test_nmpc_trajectory SOURCES test_nmpc_trajectory.cpp)
+# what solve() and feedback() hand out: finite and within the limits, or flagged
+pedi_add_gtest(test_nmpc_commands SOURCES test_nmpc_commands.cpp)

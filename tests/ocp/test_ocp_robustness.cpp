@@ -391,7 +391,7 @@ TEST(OcpInfeasible, StateEqualityViolatedByInitialStateGivesStatus) {
   RiccatiIpmSolver s(p);
   const SolverStatus st = s.solve();
   std::printf("riccati: %s after %d iterations\n", toString(st), s.stats().iterations);
-  EXPECT_EQ(st, SolverStatus::LocalInfeasibility);
+  EXPECT_EQ(st, SolverStatus::Infeasible);
   for (const auto& x : s.solution().x) EXPECT_TRUE(x.allFinite());
   IpoptOcpSolver ip(p);
   EXPECT_NE(ip.solve(), SolverStatus::Solved);
@@ -443,5 +443,90 @@ TEST(OcpEdgeCases, UnconstrainedLqSolvesInOneStepAnyHorizon) {
     IpoptOcpSolver ip(p);
     ASSERT_EQ(ip.solve(), SolverStatus::Solved) << N;
     EXPECT_LE(relativeDifference(s.solution(), ip.solution()), 1e-7) << N;
+  }
+}
+
+// Options a solve cannot honour are refused with InvalidInput, not run (a tolerance of +inf
+// used to give Solved after 0 iterations, NaN one the test never meets).
+TEST(OcpInvalidInput, InvalidOptionsGiveInvalidInput) {
+  const double inf = std::numeric_limits<double>::infinity();
+  using Riccati = RiccatiIpmOptions;
+  const std::pair<const char*, void (*)(Riccati&)> riccati_cases[] = {
+      {"tol", [](Riccati& o) { o.tol = std::numeric_limits<double>::infinity(); }},
+      {"tol", [](Riccati& o) { o.tol = kNan; }},
+      {"tol", [](Riccati& o) { o.tol = 0.0; }},
+      {"max_iterations", [](Riccati& o) { o.max_iterations = -1; }},
+      {"time_limit_s", [](Riccati& o) { o.time_limit_s = kNan; }},
+      {"mu_init", [](Riccati& o) { o.mu_init = -1.0; }},
+      {"mu_init_warm", [](Riccati& o) { o.mu_init_warm = kNan; }},
+      {"barrier", [](Riccati& o) { o.barrier = static_cast<Riccati::Barrier>(7); }},
+      {"mu_min", [](Riccati& o) { o.mu_min = 0.0; }},
+      {"kappa_mu", [](Riccati& o) { o.kappa_mu = 1.0; }},
+      {"theta_mu", [](Riccati& o) { o.theta_mu = 1.0; }},
+      {"kappa_eps", [](Riccati& o) { o.kappa_eps = kNan; }},
+      {"tau_min", [](Riccati& o) { o.tau_min = 1.5; }},
+      {"slack_push", [](Riccati& o) { o.slack_push = 0.0; }},
+      {"slack_push_warm", [](Riccati& o) { o.slack_push_warm = -1.0; }},
+      {"mu_rti", [](Riccati& o) { o.mu_rti = kNan; }},
+      {"chord_tol_factor", [](Riccati& o) { o.chord_tol_factor = -1.0; }},
+      {"sparse_dynamics_density", [](Riccati& o) { o.sparse_dynamics_density = kNan; }},
+      {"bound_relax", [](Riccati& o) { o.bound_relax = 1.0; }},
+      {"pivot_tol", [](Riccati& o) { o.pivot_tol = 0.0; }},
+      {"num_threads", [](Riccati& o) { o.num_threads = 0; }},
+      {"max_line_search_failures", [](Riccati& o) { o.max_line_search_failures = 0; }},
+      {"print_level", [](Riccati& o) { o.print_level = -1; }},
+  };
+  for (const auto& [field, breakIt] : riccati_cases) {
+    OcpProblem p = WheeledPlanarModel::makeProblem(10);
+    Riccati o;
+    breakIt(o);
+    const OptionCheck c = o.check();
+    ASSERT_FALSE(c.ok()) << field;
+    EXPECT_STREQ(c.field, field);
+    RiccatiIpmSolver s(p, Riccati{});
+    s.options() = o;
+    EXPECT_EQ(s.solve(), SolverStatus::InvalidInput) << field;
+    EXPECT_EQ(s.prepare(), SolverStatus::InvalidInput) << field;
+    s.options() = Riccati{};
+    EXPECT_EQ(s.solve(), SolverStatus::Solved) << field << ": a valid solve afterwards";
+  }
+  using Ipopt = IpoptOcpOptions;
+  const std::pair<const char*, void (*)(Ipopt&)> ipopt_cases[] = {
+      {"tol", [](Ipopt& o) { o.tol = std::numeric_limits<double>::infinity(); }},
+      {"print_level", [](Ipopt& o) { o.print_level = 13; }},
+      {"linear_solver", [](Ipopt& o) { o.linear_solver.clear(); }},
+      {"bound_relax_factor", [](Ipopt& o) { o.bound_relax_factor = kNan; }},
+      {"warm_start_bound_push", [](Ipopt& o) { o.warm_start_bound_push = 0.0; }},
+      {"warm_start_mult_bound_push", [](Ipopt& o) { o.warm_start_mult_bound_push = -1.0; }},
+  };
+  for (const auto& [field, breakIt] : ipopt_cases) {
+    OcpProblem p = WheeledPlanarModel::makeProblem(10);
+    Ipopt o;
+    breakIt(o);
+    ASSERT_FALSE(o.check().ok()) << field;
+    EXPECT_STREQ(o.check().field, field);
+    IpoptOcpSolver s(p, o);
+    EXPECT_EQ(s.solve(), SolverStatus::InvalidInput) << field;
+  }
+  // +inf is a valid time limit (none), as is 0 (stop at once).
+  RiccatiIpmOptions o;
+  o.time_limit_s = inf;
+  EXPECT_TRUE(o.check().ok());
+  o.time_limit_s = 0.0;
+  EXPECT_TRUE(o.check().ok());
+}
+
+// Solved means that the residuals the solver reports are within its tolerance.
+TEST(OcpSolved, ReportedResidualsAreWithinTheTolerance) {
+  for (int backend = 0; backend < 2; ++backend) {
+    for (const double tol : {1e-4, 1e-8}) {
+      OcpProblem p = WheeledPlanarModel::makeProblem(20);
+      CommonSolverOptions o;
+      o.tol = tol;
+      auto s = makeOcpSolver(backend ? SolverBackend::Ipopt : SolverBackend::RiccatiIpm, p, o);
+      ASSERT_EQ(s->solve(), SolverStatus::Solved) << s->name();
+      EXPECT_LE(s->stats().primal_residual, tol) << s->name() << " tol " << tol;
+      EXPECT_LE(s->stats().complementarity, tol) << s->name() << " tol " << tol;
+    }
   }
 }

@@ -5,6 +5,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "common/alloc_counter.hpp"
 #include "pedi/qp/dense_qp.hpp"
@@ -292,6 +293,101 @@ TEST(DenseQp, BadInputGivesStatus) {
   DenseQpData d = good;
   d.H(0, 0) = nan;
   EXPECT_EQ(ipopt.solve(d).status, QpStatus::InvalidInput);
+}
+
+// Cases that used to report Solved at a point that is not the solution.
+TEST(DenseQp, NonSymmetricHessianIsInvalidInput) {
+  QpGenerator gen(31);
+  DenseQpData d = gen.feasible();
+  DenseQpSolver qp(kWbcN, kWbcNeq, kWbcNineq);
+  ASSERT_EQ(qp.solve(d).status, QpStatus::Solved);
+  d.H(0, 5) += 1.0;  // the factorisation reads the lower triangle only
+  const DenseQpResult& r = qp.solve(d);
+  EXPECT_EQ(r.status, QpStatus::InvalidInput);
+  EXPECT_TRUE(r.z.allFinite());
+  // Rounding-level asymmetry (as a product A'A leaves it) is accepted.
+  d.H(0, 5) = d.H(5, 0) * (1.0 + 1e-14);
+  EXPECT_EQ(qp.solve(d).status, QpStatus::Solved);
+}
+
+TEST(DenseQp, InvalidSettingsAreInvalidInput) {
+  QpGenerator gen(32);
+  const DenseQpData d = gen.feasible();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const std::pair<const char*, void (*)(DenseQpSettings&, double)> cases[] = {
+      {"feasibility_tol = NaN", [](DenseQpSettings& s, double v) { s.feasibility_tol = v; }},
+      {"dependency_tol = NaN", [](DenseQpSettings& s, double v) { s.dependency_tol = v; }},
+      {"optimality_tol = NaN", [](DenseQpSettings& s, double v) { s.optimality_tol = v; }},
+  };
+  for (const auto& [what, set] : cases) {
+    for (const double v : {nan, kInf, 0.0, -1e-9}) {
+      DenseQpSolver qp(kWbcN, kWbcNeq, kWbcNineq);
+      set(qp.settings(), v);
+      EXPECT_FALSE(qp.settings().valid()) << what << " " << v;
+      EXPECT_EQ(qp.solve(d).status, QpStatus::InvalidInput) << what << " " << v;
+    }
+  }
+  DenseQpSolver qp(kWbcN, kWbcNeq, kWbcNineq);
+  qp.settings().dependency_tol = 1.0;
+  EXPECT_EQ(qp.solve(d).status, QpStatus::InvalidInput);
+  qp.settings() = DenseQpSettings{};
+  qp.settings().max_iterations = -1;
+  EXPECT_EQ(qp.solve(d).status, QpStatus::InvalidInput);
+  qp.settings() = DenseQpSettings{};
+  EXPECT_EQ(qp.solve(d).status, QpStatus::Solved);
+}
+
+// Rows scaled by 1e200 or 1e-200 describe the same feasible set: the same point comes back
+// (the row norms of the scaled rows overflowed or underflowed before).
+TEST(DenseQp, RowScaleDoesNotChangeTheSolution) {
+  QpGenerator gen(33);
+  const DenseQpData d = gen.feasible();
+  DenseQpSolver qp(kWbcN, kWbcNeq, kWbcNineq);
+  qp.settings().warm_start = false;
+  const DenseQpResult ref = qp.solve(d);
+  ASSERT_EQ(ref.status, QpStatus::Solved);
+  for (const double scale : {1e200, 1e-200, 1e150}) {
+    SCOPED_TRACE(scale);
+    DenseQpData s = d;
+    s.C *= scale;
+    s.l *= scale;
+    s.u *= scale;
+    s.A_eq *= scale;
+    s.b_eq *= scale;
+    const DenseQpResult& r = qp.solve(s);
+    ASSERT_EQ(r.status, QpStatus::Solved) << toString(r.status);
+    EXPECT_LE((r.z - ref.z).lpNorm<Eigen::Infinity>(),
+              1e-8 * (1 + ref.z.lpNorm<Eigen::Infinity>()));
+    // multipliers of the scaled rows are those of the original ones divided by the scale
+    EXPECT_LE((r.mu * scale - ref.mu).lpNorm<Eigen::Infinity>(),
+              1e-6 * (1 + ref.mu.lpNorm<Eigen::Infinity>()));
+    EXPECT_LE((r.y * scale - ref.y).lpNorm<Eigen::Infinity>(),
+              1e-6 * (1 + ref.y.lpNorm<Eigen::Infinity>()));
+  }
+  // One huge row that is infeasible with the bounds: not Solved.
+  DenseQpData bad(2, 0, 1);
+  bad.C << 1e200, 1e200;
+  bad.l[0] = 3e200;  // z0 + z1 >= 3
+  bad.lb.setConstant(-1.0);
+  bad.ub.setConstant(1.0);
+  DenseQpSolver small(2, 0, 1);
+  EXPECT_EQ(small.solve(bad).status, QpStatus::Infeasible);
+}
+
+// A Solved result satisfies the final checks that solve() documents, independently recomputed.
+TEST(DenseQp, SolvedIsConfirmedByTheResiduals) {
+  QpGenerator gen(34);
+  DenseQpSolver qp(kWbcN, kWbcNeq, kWbcNineq);
+  for (int trial = 0; trial < 40; ++trial) {
+    SCOPED_TRACE(trial);
+    const DenseQpData d = gen.feasible();
+    const DenseQpResult& r = qp.solve(d);
+    ASSERT_EQ(r.status, QpStatus::Solved);
+    const Eigen::VectorXd stat =
+        d.H * r.z + d.g + d.A_eq.transpose() * r.y + d.C.transpose() * r.mu + r.nu;
+    EXPECT_NEAR(stat.lpNorm<Eigen::Infinity>(), r.dual_residual, 1e-12);
+    expectKkt(d, r, 1e-8);
+  }
 }
 
 TEST(DenseQp, SolveDoesNotAllocate) {

@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <limits>
 #include <random>
@@ -377,6 +378,59 @@ TEST_F(WbcTest, SolveDoesNotAllocate) {
   EXPECT_EQ(ok, 15);
 }
 
+// Hostile but finite inputs (states and references up to 1e300 away): every command handed
+// out is finite and inside the limits, or flagged and replaced by the fallback.
+TEST_F(WbcTest, EveryCommandIsFiniteAndWithinLimits) {
+  const WbcConfig cfg = WbcConfig::tron1();
+  Wbc wbc(model(), cfg);
+  std::mt19937 rng(11);
+  int solved = 0, flagged = 0;
+  for (const double big : {1e2, 1e4, 1e8, 1e20, 1e50, 1e100, 1e150, 1e200, 1e300}) {
+    for (int what = 0; what < 5; ++what) {
+      SCOPED_TRACE(::testing::Message() << "magnitude " << big << " case " << what);
+      WbcState s = test::randomState(model(), rng);
+      WbcReference ref = test::referenceNear(model(), cfg, s, rng);
+      switch (what) {
+        case 0:
+          ref.torso_position.x() += big;
+          break;
+        case 1:
+          ref.torso_velocity.z() -= big;
+          break;
+        case 2:
+          s.v.tail(model().numJoints()).array() += big;
+          break;
+        case 3:
+          ref.wheels[0].force.z() = big;
+          break;
+        default:
+          ref.wheels[1].acceleration.y() = big;
+          break;
+      }
+      const WbcCommand& c = wbc.solve(s, ref);
+      ASSERT_TRUE(c.tau.allFinite());
+      ASSERT_TRUE(c.qdd.allFinite());
+      for (int j = 0; j < wbc.numJoints(); ++j) {
+        EXPECT_LE(std::abs(c.tau[j]), wbc.torqueLimits()[j]) << "joint " << j;
+      }
+      if (c.fallback) {
+        EXPECT_NE(c.status, WbcStatus::Solved);
+        EXPECT_EQ(c.force[0].norm() + c.force[1].norm(), 0.0);
+        ++flagged;
+      } else {
+        EXPECT_EQ(c.status, WbcStatus::Solved);
+        expectLimits(wbc, ref, c, 1e-6 * cfg.normal_force_max_N);
+        EXPECT_TRUE(std::isfinite(c.dynamics_residual));
+        ++solved;
+      }
+    }
+  }
+  std::printf("hostile inputs: %d solved within limits, %d flagged with the fallback\n", solved,
+              flagged);
+  EXPECT_GT(solved, 0);
+  EXPECT_GT(flagged, 0);
+}
+
 TEST_F(WbcTest, SetupErrorsThrow) {
   WbcConfig cfg = WbcConfig::tron1();
   cfg.wheel_frames[1] = "no_such_wheel";
@@ -386,6 +440,13 @@ TEST_F(WbcTest, SetupErrorsThrow) {
   EXPECT_THROW(Wbc(model(), cfg), std::invalid_argument);
   cfg = WbcConfig::tron1();
   cfg.base_frame = "knee_L_Link";
+  EXPECT_THROW(Wbc(model(), cfg), std::invalid_argument);
+  // the same wheel twice used to give a controller that solved as Solved
+  cfg = WbcConfig::tron1();
+  cfg.wheel_frames = {"wheel_L_Link", "wheel_L_Link"};
+  EXPECT_THROW(Wbc(model(), cfg), std::invalid_argument);
+  cfg = WbcConfig::tron1();
+  cfg.wheel_frames[1] = cfg.base_frame;
   EXPECT_THROW(Wbc(model(), cfg), std::invalid_argument);
 }
 
@@ -428,6 +489,24 @@ wbc:
   expectThrowMentioning("friction_object: -1", "friction_object");
   expectThrowMentioning("qp_max_iterations: 2.5", "qp_max_iterations");
   expectThrowMentioning("kp: [1, 2", "YAML");
+  // duplicate keys and frames, keys that are lists or maps, lists where a number belongs
+  expectThrowMentioning("w_torque: 1\nw_torque: 2", "'w_torque': duplicate key (line 2)");
+  expectThrowMentioning("wbc: {w_torque: 1}\nwbc: {w_torque: 2}", "'wbc': duplicate key");
+  expectThrowMentioning("wheel_frames: [wheel_L_Link, wheel_L_Link]", "wheel_frames");
+  expectThrowMentioning("wheel_frames: [base_Link, wheel_R_Link]", "wheel_frames");
+  expectThrowMentioning("wheel_frames: [[a], b]", "wheel_frames");
+  expectThrowMentioning("? [w_torque]\n: 1", "a key is a list or map");
+  expectThrowMentioning("w_torque: [1]", "w_torque");
+  expectThrowMentioning("w_torque: {a: 1}", "w_torque");
+  expectThrowMentioning("w_torque: .nan", "w_torque");
+  expectThrowMentioning("qp_max_iterations: 1e12", "qp_max_iterations");
+  try {
+    (void)WbcConfig::fromYamlString("? {a: 1}\n: 2");
+    ADD_FAILURE() << "no exception";
+  } catch (const std::invalid_argument&) {
+  } catch (const std::exception& e) {
+    ADD_FAILURE() << "not std::invalid_argument: " << e.what();
+  }
   EXPECT_THROW(WbcConfig::fromYamlFile("/nonexistent/wbc.yaml"), std::invalid_argument);
 
   const std::string path = ::testing::TempDir() + "/wbc_test.yaml";

@@ -67,8 +67,10 @@ struct TrbParams {
   /// placed at the wheel centre; the wheel's spin inertia about the axle kept.
   static TrbParams fromLumping(const TrbLumpingInput& in);
 
-  /// Throws std::invalid_argument naming the offending field (non-positive mass, non-physical
-  /// inertia, non-unit normal, non-finite values).
+  /// Throws std::invalid_argument naming the offending field: masses, spin inertia, radius and
+  /// gravity finite and > 0; torso_inertia_B symmetric positive definite and physical (triangle
+  /// inequality); abad points, lateral offsets, stance wheel centres and torso_com_in_base
+  /// finite; terrain_normal_W and object_axis_W unit vectors.
   void validate() const;
 
   /// Total mass of the three bodies [kg].

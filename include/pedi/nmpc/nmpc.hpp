@@ -9,6 +9,11 @@
 //
 // solve(), prepare() and feedback() never throw and (with the Riccati back end) never allocate;
 // they return a reference to a solution owned by the Nmpc object, valid until the next call.
+// What they hand out is checked first: every predicted state and input finite, every input
+// within limits.leg_force_max and limits.wheel_torque_max, and u_0 within stage 0's contact
+// force rows at x0 (friction pyramid, limits.lambda_z_max), each up to a slack of
+// accept_primal_residual + 1e-6 max(1, limit); a solution that fails is replaced by the
+// fallback (status CommandOutOfLimits, or NumericalFailure when it is not finite).
 #include <Eigen/Core>
 #include <memory>
 #include <vector>
@@ -26,17 +31,19 @@ namespace pedi {
 struct NmpcTestAccess;
 
 enum class NmpcStatus {
-  Solved,            ///< converged
-  MaxIterations,     ///< iteration limit: the best iterate, or the fallback if it is infeasible
-  TimeLimit,         ///< time limit: the best iterate, or the fallback if it is infeasible
-  RtiStep,           ///< feedback(): one real-time iteration taken
-  Infeasible,        ///< the solver found the schedule/problem locally infeasible -> fallback
-  NumericalFailure,  ///< the solver failed numerically (or its iterate is not finite) -> fallback
-  InvalidState,      ///< x0 has the wrong size or NaN/Inf -> fallback
-  InvalidReference,  ///< reference sizes or NaN/Inf -> fallback
-  InvalidSchedule,   ///< wrong size, bad slide direction, slip without an object wheel,
-                     ///< both wheels in swing, or object modes on the TRB model -> fallback
-  NotPrepared        ///< feedback() without a successful prepare(), or RTI on Ipopt -> fallback
+  Solved,             ///< converged
+  MaxIterations,      ///< iteration limit: the best iterate, or the fallback if it is infeasible
+  TimeLimit,          ///< time limit: the best iterate, or the fallback if it is infeasible
+  RtiStep,            ///< feedback(): one real-time iteration taken
+  Infeasible,         ///< the solver found the schedule/problem locally infeasible -> fallback
+  NumericalFailure,   ///< the solver failed numerically (or its iterate is not finite) -> fallback
+  InvalidState,       ///< x0 has the wrong size or NaN/Inf -> fallback
+  InvalidReference,   ///< reference sizes or NaN/Inf -> fallback
+  InvalidSchedule,    ///< wrong size, bad slide direction, slip without an object wheel,
+                      ///< both wheels in swing, or object modes on the TRB model -> fallback
+  NotPrepared,        ///< feedback() without a successful prepare(), or RTI on Ipopt -> fallback
+  CommandOutOfLimits  ///< the solver's inputs break the limits (box limits on every u_k, and
+                      ///< u_0's friction pyramid and normal-force rows at x0) -> fallback
 };
 /// The enumerator's name ("Solved", "MaxIterations", ...).
 const char* toString(NmpcStatus s);
@@ -144,6 +151,9 @@ class Nmpc {
   void applyWarmStart();
   void copySolution(NmpcStatus status, const char* why);
   void fallback(NmpcStatus status, const char* why);
+  /// Solved when the solver's trajectory may be handed out; NumericalFailure (not finite) or
+  /// CommandOutOfLimits otherwise, with the reason in `why`. O(N (nx + nu)), no allocation.
+  NmpcStatus checkCommand(const Eigen::Ref<const Eigen::VectorXd>& x0, const char** why);
   void buildTerminalWeight();
 
   TrbParams params_;
@@ -154,6 +164,8 @@ class Nmpc {
   std::unique_ptr<ocp::OcpSolver> solver_;
   NmpcTerminalWeight term_;
   Eigen::VectorXd q_diag_, r_diag_;  ///< paper weights (squared norm)
+  Eigen::VectorXd stage0_rows_;      ///< checkCommand(): stage 0's inequality values
+  Eigen::MatrixXd no_jacobian_;      ///< checkCommand(): the unused Jacobian arguments
   NmpcSolution sol_;
   // fallback plan: the last good trajectory and how many stages it has aged
   std::vector<Eigen::VectorXd> plan_x_, plan_u_;

@@ -54,8 +54,12 @@ struct NmpcLimits {
 };
 
 struct NmpcConfig {
+  /// The longest horizon validate() accepts (the solver's memory grows linearly in N; 1000
+  /// stages are 20 s at the default dt).
+  static constexpr int kMaxHorizon = 1000;
+
   NmpcModel model = NmpcModel::Trb;
-  int horizon = 25;  ///< N
+  int horizon = 25;  ///< N, in [2, kMaxHorizon]
   double dt = 0.02;  ///< [s]
   NmpcWeights weights;
   NmpcLimits limits;
@@ -80,7 +84,11 @@ struct NmpcConfig {
   /// std::invalid_argument naming the key ("weights.Q_diag"). Keys: docs/nmpc.md.
   static NmpcConfig fromYamlString(const std::string& yaml);
   static NmpcConfig fromYamlFile(const std::string& path);
-  /// Throws std::invalid_argument naming the offending key ("limits.mu_wheel_ground").
+  /// Throws std::invalid_argument naming the offending key ("limits.mu_wheel_ground"): every
+  /// enum a named enumerator, the horizon in [2, kMaxHorizon], every number finite and in its
+  /// range (docs/nmpc.md, "Configuration"), and the back ends' options
+  /// (RiccatiIpmOptions::check(), IpoptOcpOptions::check(), with max_iterations, tol and
+  /// time_limit_s taken from this config).
   void validate() const;
 };
 

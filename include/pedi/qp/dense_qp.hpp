@@ -10,6 +10,8 @@
 // two-sided inequality rows and variable bounds (each side is one one-sided constraint), Givens
 // updates of the J = L^-T Q / R factors when the active set changes, and a warm start from the
 // previous solve's active set. H must be symmetric positive definite (strictly convex problem).
+// Each constraint row is divided by its norm inside the iteration (rows of any magnitude; the
+// multipliers returned are those of the rows as given).
 //
 // Sized at construction; solve() allocates nothing, never throws, and reports a status.
 // Infinite entries of l, u, lb, ub (+-infinity) mean "no constraint on that side".
@@ -26,11 +28,13 @@
 namespace pedi {
 
 enum class QpStatus : std::uint8_t {
-  Solved,            ///< KKT conditions hold to the tolerances
+  Solved,            ///< the KKT residuals of the result hold to the tolerances (checked last)
   Infeasible,        ///< the constraints admit no point (primal infeasible)
   MaxIterations,     ///< active-set iteration limit reached; z is the last (dual-feasible) iterate
-  NumericalFailure,  ///< H not positive definite, or a factorisation broke down
-  InvalidInput,      ///< wrong sizes, NaN/Inf in the data, or l > u with +inf/-inf misuse
+  NumericalFailure,  ///< H not positive definite, a factorisation broke down, or the final
+                     ///< KKT check failed
+  InvalidInput,      ///< wrong sizes, NaN/Inf in the data, H not symmetric, +inf/-inf misuse
+                     ///< in the bounds, or invalid settings (DenseQpSettings::valid())
 };
 
 /// A stable name ("Solved", "Infeasible", ...).
@@ -61,8 +65,15 @@ struct DenseQpSettings {
   /// A new constraint normal counts as linearly dependent on the active ones when the part of
   /// it outside their span (in the H^-1 metric) is below this fraction of its norm.
   double dependency_tol = 1e-10;
+  /// Relative tolerance of the final stationarity check: Solved needs
+  /// dual_residual <= optimality_tol * (1 + the largest inf-norm of the terms H z, g, A_eq' y,
+  /// C' mu, nu that it sums).
+  double optimality_tol = 1e-6;
   /// Start from the previous solve's active set (after a Solved result).
   bool warm_start = true;
+
+  /// max_iterations >= 0, the tolerances finite and > 0 (dependency_tol < 1).
+  bool valid() const;
 };
 
 struct DenseQpResult {
@@ -93,8 +104,12 @@ class DenseQpSolver {
   const DenseQpSettings& settings() const { return settings_; }
 
   /// Solves the problem; no heap allocation, no exceptions. The result stays valid until the
-  /// next call. Data of the wrong sizes or with NaN/Inf (other than infinite bounds) gives
-  /// InvalidInput.
+  /// next call. Data of the wrong sizes, with NaN/Inf (other than infinite bounds), a
+  /// non-symmetric H or invalid settings gives InvalidInput. Solved is confirmed at the end on
+  /// the returned point: every row, bound and equality violated by at most
+  /// feasibility_tol * max(1, |z|_inf) after dividing by its row norm, every side with a
+  /// non-zero multiplier that close to active, and the stationarity check of optimality_tol;
+  /// otherwise the status is NumericalFailure.
   const DenseQpResult& solve(const DenseQpData& data);
 
   const DenseQpResult& result() const { return result_; }
@@ -107,7 +122,7 @@ class DenseQpSolver {
   // then 2*(n_ineq+j) (z_j >= lb_j), 2*(n_ineq+j)+1 (z_j <= ub_j). Equality i is -1-i.
   bool validate(const DenseQpData& d) const;
   double slack(const DenseQpData& d, int k) const;  // n_k' x - b_k, +inf when absent
-  double rowNorm(int k) const;                      // |n_k|
+  double rowNorm(int k) const;                      // |n_k| (1 for a bound)
   void computeD(const DenseQpData& d, int k);       // d_ = J' n_k
   bool addConstraint();                             // uses d_
   void rotateColumns(int j, double c, double s);    // Givens rotation of columns j, j+1 of J
@@ -115,6 +130,7 @@ class DenseQpSolver {
   void solveEqp(const DenseQpData& d);                      // x_, u_ for the current active set
   double activeOffset(const DenseQpData& d, int id) const;  // b_k of an active constraint
   void finish(const DenseQpData& d, QpStatus status);
+  bool kktHolds(const DenseQpData& d);  // the final check of a Solved result (uses tmp2_)
 
   int n_, n_eq_, n_ineq_, n_sides_;
   DenseQpSettings settings_;

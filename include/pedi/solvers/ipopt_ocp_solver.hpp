@@ -20,6 +20,10 @@ struct IpoptOcpOptions : CommonSolverOptions {
   double warm_start_bound_push = 1e-6;
   double warm_start_mult_bound_push = 1e-6;
   bool exploit_sparsity = true;  ///< use StageModel::*Sparsity patterns (else dense blocks)
+
+  /// CommonSolverOptions::check(), print_level in [0, 12], a linear_solver name,
+  /// bound_relax_factor finite and >= 0, the warm-start pushes finite and > 0.
+  OptionCheck check() const;
 };
 
 class IpoptOcpSolver final : public OcpSolver {

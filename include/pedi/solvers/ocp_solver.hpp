@@ -9,13 +9,13 @@
 namespace pedi::ocp {
 
 enum class SolverStatus {
-  Solved,              ///< converged to the tolerances
-  MaxIterations,       ///< iteration limit hit; solution() holds the best iterate
-  TimeLimit,           ///< wall-clock limit hit; solution() holds the best iterate
-  LocalInfeasibility,  ///< constraints could not be satisfied (locally infeasible problem)
-  NumericalFailure,    ///< evaluation failure / factorisation breakdown / line search failure
-  InvalidInput,        ///< wrong sizes, NaN/Inf data, inconsistent bounds (nothing was changed)
-  NotSupported         ///< the back end does not implement this call (nothing was changed)
+  Solved,            ///< converged to the tolerances
+  MaxIterations,     ///< iteration limit hit; solution() holds the best iterate
+  TimeLimit,         ///< wall-clock limit hit; solution() holds the best iterate
+  Infeasible,        ///< constraints could not be satisfied (locally infeasible problem)
+  NumericalFailure,  ///< evaluation failure / factorisation breakdown / line search failure
+  InvalidInput,      ///< wrong sizes, NaN/Inf data, inconsistent bounds (nothing was changed)
+  NotSupported       ///< the back end does not implement this call (nothing was changed)
 };
 const char* toString(SolverStatus s);
 
@@ -41,6 +41,14 @@ struct SolverStats {
 
 enum class SolverBackend { RiccatiIpm, Ipopt };
 
+/// The first invalid field of a solver's options, or none (field == nullptr). Filled without
+/// allocating, so that solve() can check its options and return InvalidInput.
+struct OptionCheck {
+  const char* field = nullptr;  ///< the member's name ("tol")
+  const char* what = "";        ///< the rule it breaks ("must be finite and > 0")
+  bool ok() const { return field == nullptr; }
+};
+
 /// Options shared by the back ends (each back end has its own extra options too).
 struct CommonSolverOptions {
   int max_iterations = 100;
@@ -53,6 +61,10 @@ struct CommonSolverOptions {
   /// the model provides it; false, or a model without it: Gauss-Newton (the cost's Hessian only,
   /// linear convergence of the multipliers).
   bool exact_hessian = true;
+
+  /// max_iterations >= 0; tol, mu_init, mu_init_warm finite and > 0; time_limit_s >= 0 (+inf:
+  /// no limit).
+  OptionCheck check() const;
 };
 
 class OcpSolver {

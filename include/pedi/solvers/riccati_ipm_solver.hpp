@@ -57,6 +57,12 @@ struct RiccatiIpmOptions : CommonSolverOptions {
   int num_threads = 1;
   int max_line_search_failures = 4;  ///< consecutive failures before giving up
   int print_level = 0;               ///< > 0: one line per iteration on stdout (not real-time)
+
+  /// CommonSolverOptions::check(), a valid barrier enumerator, mu_min, kappa_eps, slack pushes,
+  /// mu_rti finite and > 0; kappa_mu, tau_min, pivot_tol in (0, 1); theta_mu in (1, 2];
+  /// chord_tol_factor, sparse_dynamics_density, bound_relax finite and >= 0 (bound_relax < 1);
+  /// num_threads >= 1, max_line_search_failures >= 1, print_level >= 0.
+  OptionCheck check() const;
 };
 
 class RiccatiIpmSolver final : public OcpSolver {

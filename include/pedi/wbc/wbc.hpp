@@ -16,9 +16,10 @@
 // acceleration (PD on the reference plus its feed-forward), wheel-centre position/velocity (PD +
 // feed-forward), and contact-point velocity damping for stance wheels. See docs/wbc.md.
 //
-// The solve() call allocates nothing and never throws. On invalid input or a failed QP it
-// returns a status and the fallback command: joint damping torques tau = -d qdot, clamped to
-// the limits (zero for a joint whose velocity is not finite), lambda = 0, qdd = 0.
+// The solve() call allocates nothing and never throws. On invalid input, a failed QP or a QP
+// solution that is not finite or breaks a limit by more than 1e-6 * max(1, limit) it returns a
+// status and the fallback command: joint damping torques tau = -d qdot, clamped to the limits
+// (zero for a joint whose velocity is not finite), lambda = 0, qdd = 0.
 
 #include <Eigen/Core>
 #include <array>
@@ -39,9 +40,12 @@ enum class WbcStatus : std::uint8_t {
   Solved,        ///< QP solved; tau, lambda, qdd are the QP solution
   InvalidInput,  ///< wrong sizes or non-finite state/reference: fallback command
   QpFailed,      ///< the QP reported qp_status != Solved: fallback command
+  /// The QP's solution is not finite or breaks a limit (torque limits, friction pyramid,
+  /// normal-force range, zero force in swing): fallback command
+  CommandOutOfLimits,
 };
 
-/// The enumerator's name ("Solved", "InvalidInput", "QpFailed").
+/// The enumerator's name ("Solved", "InvalidInput", "QpFailed", "CommandOutOfLimits").
 const char* toString(WbcStatus status);
 
 /// Reference for one wheel (world frame W).

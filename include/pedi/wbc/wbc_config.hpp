@@ -9,6 +9,8 @@
 namespace pedi {
 
 struct WbcConfig {
+  static constexpr int kMaxQpIterations = 1000000;  ///< qp_max_iterations' upper bound
+
   // ---- model hookup -------------------------------------------------------------------------
   std::string base_frame = "base_Link";  ///< the torso (floating base) frame of the URDF
   /// Wheel frames (origin = wheel centre, moved by the wheel axle joint); [0] left, [1] right.
@@ -69,8 +71,11 @@ struct WbcConfig {
   /// vector lengths throw std::invalid_argument naming the key. See docs/wbc.md for the keys.
   static WbcConfig fromYamlString(const std::string& yaml);
   static WbcConfig fromYamlFile(const std::string& path);
-  /// Throws std::invalid_argument when a value is out of range (negative gains or weights,
-  /// non-positive friction, ...), naming it.
+  /// Throws std::invalid_argument naming the key when a value is out of range: every number
+  /// finite; gains, weights, normal_force_min_N and fallback_joint_damping >= 0; w_torque,
+  /// w_joint_acceleration, wheel_radius_m, friction, normal_force_max_N (>= the minimum) and
+  /// torque_limit_scale > 0; qp_max_iterations in [1, kMaxQpIterations]; frame names non-empty,
+  /// the two wheel frames distinct and neither the base frame.
   void validate() const;
 };
 

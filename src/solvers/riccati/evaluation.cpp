@@ -17,6 +17,7 @@ using riccati::seconds;
 // setup(); per stage on both threads when there is a helper (streaming the weights, ~300 KB
 // at N = 25, back into the caches is most of the check's time).
 bool RiccatiIpmSolver::Impl::checkAndSetup() {
+  if (!opt.check().ok()) return false;
   if (!helper) return prob.check(&cost_diagonal) == ProblemCheck::Ok && setup();
   if (prob.checkSizes() != ProblemCheck::Ok) return false;
   forEachStage([&](int k) {

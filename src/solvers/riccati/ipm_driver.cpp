@@ -210,7 +210,7 @@ SolverStatus RiccatiIpmSolver::Impl::solve() {
     newtonStep(wk[0].tmp_x);
     const double inc = inconsistency();
     incons_count = inc > std::max(1e-6, 10 * opt.tol) ? incons_count + 1 : 0;
-    if (incons_count >= 8) return finish(SolverStatus::LocalInfeasibility, t0, best_err, err);
+    if (incons_count >= 8) return finish(SolverStatus::Infeasible, t0, best_err, err);
     const double tau = std::max(opt.tau_min, 1.0 - mu);
     double amax, az;
     fractionToBoundary(tau, amax, az);
@@ -236,7 +236,7 @@ SolverStatus RiccatiIpmSolver::Impl::solve() {
     if (!accepted) {
       ++ls_fail;
       if (ls_fail >= opt.max_line_search_failures)
-        return finish(theta > std::sqrt(opt.tol) ? SolverStatus::LocalInfeasibility
+        return finish(theta > std::sqrt(opt.tol) ? SolverStatus::Infeasible
                                                  : SolverStatus::NumericalFailure,
                       t0, best_err, err);
       // recovery: take the full fraction-to-boundary step and forget the filter
