@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "common/finite_block.hpp"
 #include "pedi/generated/trb.hpp"
 #include "pedi/generated/trbo1d.hpp"
 #include "pedi/model/trb_index.hpp"
@@ -397,7 +398,7 @@ NmpcStatus Nmpc::checkCommand(const Eigen::Ref<const VectorXd>& x0, const char**
   const ocp::OcpSolution& s = solver_->solution();
   const int N = cfg_.horizon;
   for (int k = 0; k <= N; ++k) {
-    if (!s.x[k].allFinite() || (k < N && !s.u[k].allFinite())) {
+    if (!allFiniteEntries(s.x[k]) || (k < N && !allFiniteEntries(s.u[k]))) {
       *why = "the solver's trajectory is not finite";
       return NmpcStatus::NumericalFailure;
     }
