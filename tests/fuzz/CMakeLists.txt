@@ -37,5 +37,4 @@ pedi_add_fuzzer(fuzz_yaml_config ${PROJECT_SOURCE_DIR}/tests/corpus/yaml
   SOURCES ${PROJECT_SOURCE_DIR}/src/common/yaml_reader.cpp
           ${PROJECT_SOURCE_DIR}/src/nmpc/nmpc_config.cpp
           ${PROJECT_SOURCE_DIR}/src/wbc/wbc_config.cpp
-  LIBS pedipulation::pedipulation yaml-cpp
-  ENV "PEDI_FUZZ_KNOWN_YAML_EXCEPTION=1")
+  LIBS pedipulation::pedipulation yaml-cpp)

@@ -1,14 +1,8 @@
 // libFuzzer target: NmpcConfig::fromYamlString and WbcConfig::fromYamlString on arbitrary
-// bytes. Refusing with std::invalid_argument is the documented failure; any other exception,
-// crash or sanitizer report is a finding. The loaders still let some yaml-cpp exceptions out
-// (a key that is a list or a map); with PEDI_FUZZ_KNOWN_YAML_EXCEPTION=1 in the environment
-// those are tolerated, so that a run looks for everything else.
-#include <yaml-cpp/exceptions.h>
-
+// bytes. Refusing with std::invalid_argument is the documented failure; any other exception
+// (a yaml-cpp one included), crash or sanitizer report is a finding.
 #include <cstddef>
 #include <cstdint>
-#include <cstdlib>
-#include <cstring>
 #include <stdexcept>
 #include <string>
 
@@ -17,21 +11,11 @@
 
 namespace {
 
-bool yamlExceptionIsKnown() {
-  static const bool known = [] {
-    const char* v = std::getenv("PEDI_FUZZ_KNOWN_YAML_EXCEPTION");
-    return v && std::strcmp(v, "1") == 0;
-  }();
-  return known;
-}
-
 template <class Load>
 void fuzzOne(Load load) {
   try {
     load();
   } catch (const std::invalid_argument&) {
-  } catch (const YAML::Exception&) {
-    if (!yamlExceptionIsKnown()) throw;
   }
 }
 

@@ -1,0 +1,3 @@
+weights:
+  grf: 1
+  grf: 2

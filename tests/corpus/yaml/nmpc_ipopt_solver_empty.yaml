@@ -1,0 +1,2 @@
+ipopt:
+  linear_solver: ''

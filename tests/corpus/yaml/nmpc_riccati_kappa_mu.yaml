@@ -1,0 +1,2 @@
+riccati:
+  kappa_mu: 2

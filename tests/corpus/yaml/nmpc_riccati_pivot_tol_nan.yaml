@@ -1,0 +1,2 @@
+riccati:
+  pivot_tol: .nan

@@ -1,0 +1,1 @@
+wheel_frames: [base_Link, wheel_R_Link]
