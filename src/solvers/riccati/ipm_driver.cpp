@@ -236,9 +236,9 @@ SolverStatus RiccatiIpmSolver::Impl::solve() {
     if (!accepted) {
       ++ls_fail;
       if (ls_fail >= opt.max_line_search_failures)
-        return finish(theta > std::sqrt(opt.tol) ? SolverStatus::Infeasible
-                                                 : SolverStatus::NumericalFailure,
-                      t0, best_err, err);
+        return finish(
+            theta > std::sqrt(opt.tol) ? SolverStatus::Infeasible : SolverStatus::NumericalFailure,
+            t0, best_err, err);
       // recovery: take the full fraction-to-boundary step and forget the filter
       nfilter = 0;
       a = amax;
