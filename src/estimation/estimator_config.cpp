@@ -31,6 +31,12 @@ void StateEstimatorConfig::validate() const {
   require(nonNegative(joint_velocity_std_radps), "joint_velocity_std_radps must be >= 0");
   require(positive(attitude_time_constant_s), "attitude_time_constant_s must be positive");
   require(nonNegative(yaw_time_constant_s), "yaw_time_constant_s must be >= 0");
+  require(nonNegative(gyro_bias_time_constant_s), "gyro_bias_time_constant_s must be >= 0");
+  require(nonNegative(max_gyro_bias_radps), "max_gyro_bias_radps must be >= 0");
+  require(nonNegative(accelerometer_bias_walk_mps2_per_sqrt_s),
+          "accelerometer_bias_walk_mps2_per_sqrt_s must be >= 0");
+  require(nonNegative(initial_accelerometer_bias_std_mps2),
+          "initial_accelerometer_bias_std_mps2 must be >= 0");
   require(positive(acceleration_process_std_mps2),
           "acceleration_process_std_mps2 must be positive");
   require(positive(rolling_velocity_std_mps), "rolling_velocity_std_mps must be positive");

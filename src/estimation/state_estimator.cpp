@@ -43,19 +43,26 @@ StateEstimator::StateEstimator(const rbd::RobotModel& robot, const StateEstimato
 }
 
 void StateEstimator::reset(const Eigen::Vector3d& position_W, const Eigen::Vector3d& velocity_W) {
+  x_.setZero();
   x_.head<3>() = position_W;
-  x_.tail<3>() = velocity_W;
+  x_.segment<3>(3) = velocity_W;
   P_.setZero();
   P_(2, 2) = cfg_.initial_height_std_m * cfg_.initial_height_std_m;
-  P_.bottomRightCorner<3, 3>().diagonal().setConstant(cfg_.initial_velocity_std_mps *
-                                                      cfg_.initial_velocity_std_mps);
+  P_.block<3, 3>(3, 3).diagonal().setConstant(cfg_.initial_velocity_std_mps *
+                                              cfg_.initial_velocity_std_mps);
+  P_.block<3, 3>(6, 6).diagonal().setConstant(cfg_.initial_accelerometer_bias_std_mps2 *
+                                              cfg_.initial_accelerometer_bias_std_mps2);
   quat_ = Eigen::Vector4d(1, 0, 0, 0);
+  gyro_bias_.setZero();
   started_ = false;
   t_last_ = 0.0;
   out_.status = EstimatorStatus::InvalidInput;
   out_.state.q.head<3>() = position_W;
   out_.state.v.head<3>() = velocity_W;
-  out_.variance = P_.diagonal();
+  out_.variance = P_.diagonal().head<6>();
+  out_.gyro_bias_radps.setZero();
+  out_.accelerometer_bias_mps2.setZero();
+  out_.accelerometer_bias_variance = P_.diagonal().tail<3>();
   out_.contact_trust = {0.0, 0.0};
   out_.velocity_nis = {0.0, 0.0};
   out_.wheel_used = {false, false};
@@ -90,7 +97,7 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
   Eigen::Quaterniond q_meas(qm4[0], qm4[1], qm4[2], qm4[3]);
   q_meas.normalize();
   Eigen::Quaterniond q(quat_[0], quat_[1], quat_[2], quat_[3]);
-  const Eigen::Vector3d& w = in.imu.gyro_radps;
+  const Eigen::Vector3d w = in.imu.gyro_radps - gyro_bias_;
 
   double dt = 0.0;
   if (!started_) {
@@ -104,32 +111,47 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
     const double k_rp = std::min(1.0, dt / cfg_.attitude_time_constant_s);
     const double k_y =
         cfg_.yaw_time_constant_s > 0.0 ? std::min(1.0, dt / cfg_.yaw_time_constant_s) : 0.0;
-    q = quatExp(Eigen::Vector3d(k_rp * e_W.x(), k_rp * e_W.y(), k_y * e_W.z())) * q;
+    const Eigen::Vector3d corr_W(k_rp * e_W.x(), k_rp * e_W.y(), k_y * e_W.z());
+    // Gyro bias: the integral of the correction (a bias makes the gyro integral run ahead, and
+    // the correction pulls it back by the same rate on average).
+    if (cfg_.gyro_bias_time_constant_s > 0.0) {
+      gyro_bias_ -= q.toRotationMatrix().transpose() * corr_W / cfg_.gyro_bias_time_constant_s;
+      gyro_bias_ =
+          gyro_bias_.cwiseMax(-cfg_.max_gyro_bias_radps).cwiseMin(cfg_.max_gyro_bias_radps);
+    }
+    q = quatExp(corr_W) * q;
     q.normalize();
   }
   const Eigen::Matrix3d R = q.toRotationMatrix();
 
-  // Kalman prediction with the accelerometer: a_W = R f + g.
+  // Kalman prediction with the accelerometer: a_W = R (f - b_a) + g.
   if (dt > 0.0) {
-    const Eigen::Vector3d a = R * in.imu.acc_mps2 + robot_.gravity;
-    x_.head<3>() += dt * x_.tail<3>() + 0.5 * dt * dt * a;
-    x_.tail<3>() += dt * a;
-    Eigen::Matrix<double, 6, 6> F = Eigen::Matrix<double, 6, 6>::Identity();
-    F.topRightCorner<3, 3>().diagonal().setConstant(dt);
+    const Eigen::Vector3d a = R * (in.imu.acc_mps2 - x_.tail<3>()) + robot_.gravity;
+    x_.head<3>() += dt * x_.segment<3>(3) + 0.5 * dt * dt * a;
+    x_.segment<3>(3) += dt * a;
+    Eigen::Matrix<double, 9, 9> F = Eigen::Matrix<double, 9, 9>::Identity();
+    F.block<3, 3>(0, 3).diagonal().setConstant(dt);
+    F.block<3, 3>(0, 6) = -0.5 * dt * dt * R;
+    F.block<3, 3>(3, 6) = -dt * R;
     const double s = cfg_.acceleration_process_std_mps2;
     const double gp = 0.5 * dt * dt * s, gv = dt * s;
-    P_ = F * P_ * F.transpose();
-    P_.topLeftCorner<3, 3>().diagonal().array() += gp * gp;
-    P_.bottomRightCorner<3, 3>().diagonal().array() += gv * gv;
-    P_.topRightCorner<3, 3>().diagonal().array() += gp * gv;
-    P_.bottomLeftCorner<3, 3>().diagonal().array() += gp * gv;
+    const Eigen::Matrix<double, 9, 9> FP = F * P_;
+    P_.noalias() = FP * F.transpose();
+    P_.block<3, 3>(0, 0).diagonal().array() += gp * gp;
+    P_.block<3, 3>(3, 3).diagonal().array() += gv * gv;
+    P_.block<3, 3>(0, 3).diagonal().array() += gp * gv;
+    P_.block<3, 3>(3, 0).diagonal().array() += gp * gv;
+    if (cfg_.initial_accelerometer_bias_std_mps2 > 0.0) {
+      const double wb = cfg_.accelerometer_bias_walk_mps2_per_sqrt_s;
+      P_.block<3, 3>(6, 6).diagonal().array() += wb * wb * dt;
+    }
   }
 
   // Kinematics at the predicted state with the measured rates.
   q_.head<3>() = x_.head<3>();
   q_[3] = q.w(), q_[4] = q.x(), q_[5] = q.y(), q_[6] = q.z();
   q_.tail(nj) = in.joint_q;
-  v_.head<3>() = x_.tail<3>();
+  v_.head<3>() = x_.segment<3>(3);
   v_.segment<3>(3) = w;
   v_.tail(nj) = in.joint_dq;
   odo_.compute(q_, v_);
@@ -156,8 +178,8 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
     double sm = cfg_.rolling_velocity_std_mps;
     if (in.modes[i] == ContactMode::Object) sm *= cfg_.object_velocity_std_factor;
     Rv.diagonal().array() += sm * sm;
-    const Eigen::Vector3d y = odo_.baseVelocity(i) - x_.tail<3>();
-    const Eigen::Matrix3d S = P_.bottomRightCorner<3, 3>() + Rv;
+    const Eigen::Vector3d y = odo_.baseVelocity(i) - x_.segment<3>(3);
+    const Eigen::Matrix3d S = P_.block<3, 3>(3, 3) + Rv;
     const Eigen::Matrix3d Si = S.inverse();
     const double nis = y.dot(Si * y);
     out_.velocity_nis[i] = nis;
@@ -167,17 +189,17 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
     }
     out_.wheel_used[i] = true;
     out_.contact_trust[i] += alpha * (1.0 - out_.contact_trust[i]);
-    const Eigen::Matrix<double, 6, 3> K = P_.rightCols<3>() * Si;
+    const Eigen::Matrix<double, 9, 3> K = P_.middleCols<3>(3) * Si;
     x_ += K * y;
-    const Eigen::Matrix<double, 3, 6> HP = P_.bottomRows<3>();
+    const Eigen::Matrix<double, 3, 9> HP = P_.middleRows<3>(3);
     P_.noalias() -= K * HP;
     // Contact height: p_B,z + (p_c - p_B)_z = ground height.
     if (in.modes[i] == ContactMode::Ground) {
       const double yh = cfg_.ground_height_m - odo_.contactOffset(i).z() - x_[2];
       const double sh = P_(2, 2) + cfg_.contact_height_std_m * cfg_.contact_height_std_m;
-      const Eigen::Matrix<double, 6, 1> Kh = P_.col(2) / sh;
+      const Eigen::Matrix<double, 9, 1> Kh = P_.col(2) / sh;
       x_ += Kh * yh;
-      const Eigen::Matrix<double, 1, 6> hp = P_.row(2);
+      const Eigen::Matrix<double, 1, 9> hp = P_.row(2);
       P_.noalias() -= Kh * hp;
     }
   }
@@ -190,10 +212,13 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
   out_.state.q.head<3>() = x_.head<3>();
   out_.state.q.segment<4>(3) = quat_;
   out_.state.q.tail(nj) = in.joint_q;
-  out_.state.v.head<3>() = x_.tail<3>();
+  out_.state.v.head<3>() = x_.segment<3>(3);
   out_.state.v.segment<3>(3) = w;
   out_.state.v.tail(nj) = in.joint_dq;
-  out_.variance = P_.diagonal();
+  out_.variance = P_.diagonal().head<6>();
+  out_.gyro_bias_radps = gyro_bias_;
+  out_.accelerometer_bias_mps2 = x_.tail<3>();
+  out_.accelerometer_bias_variance = P_.diagonal().tail<3>();
   ++out_.steps;
   return out_;
 }

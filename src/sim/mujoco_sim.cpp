@@ -59,6 +59,15 @@ SensorNoise SensorNoise::tron1() {
   return n;
 }
 
+SensorNoise SensorNoise::tron1WithImuBias() {
+  SensorNoise n = tron1();
+  n.gyro_bias_radps = Eigen::Vector3d(0.01, -0.008, 0.006);
+  n.accelerometer_bias_mps2 = Eigen::Vector3d(0.15, -0.1, 0.12);
+  n.gyro_bias_walk_radps_per_sqrt_s = 1e-3;
+  n.accelerometer_bias_walk_mps2_per_sqrt_s = 3e-3;
+  return n;
+}
+
 MujocoSim::MujocoSim(const std::string& scene_xml, const rbd::RobotModel& robot,
                      const MujocoSimConfig& config)
     : cfg_(config), rng_(config.seed) {
@@ -102,6 +111,8 @@ MujocoSim::MujocoSim(const std::string& scene_xml, const rbd::RobotModel& robot,
   if (sensor_quat_ < 0 || sensor_gyro_ < 0 || sensor_acc_ < 0)
     throw std::invalid_argument("MujocoSim: the scene needs sensors 'quat', 'gyro' and 'acc'");
   cmd_ = JointCommand::zero(nj);
+  gyro_bias_ = cfg_.noise.gyro_bias_radps;
+  acc_bias_ = cfg_.noise.accelerometer_bias_mps2;
   reading_.q.resize(nj);
   reading_.dq.resize(nj);
   reading_.tau = Eigen::VectorXd::Zero(nj);
@@ -135,6 +146,9 @@ void MujocoSim::reset(const Eigen::VectorXd& q, const Eigen::VectorXd& v) {
   push_until_ = -1.0;
   rng_.seed(cfg_.seed);
   gauss_.reset();
+  gyro_bias_ = cfg_.noise.gyro_bias_radps;
+  acc_bias_ = cfg_.noise.accelerometer_bias_mps2;
+  bias_time_s_ = 0.0;
   mj_forward(m_, d_);
 }
 
@@ -199,6 +213,14 @@ const SensorReading& MujocoSim::sense() {
   const SensorNoise& n = cfg_.noise;
   auto noise = [this](double std) { return std > 0.0 ? std * gauss_(rng_) : 0.0; };
   reading_.time_s = d_->time;
+  if (d_->time > bias_time_s_) {
+    const double sq = std::sqrt(d_->time - bias_time_s_);
+    for (int i = 0; i < 3; ++i) {
+      gyro_bias_[i] += noise(n.gyro_bias_walk_radps_per_sqrt_s * sq);
+      acc_bias_[i] += noise(n.accelerometer_bias_walk_mps2_per_sqrt_s * sq);
+    }
+    bias_time_s_ = d_->time;
+  }
   for (int j = 0; j < numJoints(); ++j) {
     reading_.q[j] = d_->qpos[qadr_[j]] + noise(n.joint_position_std_rad);
     reading_.dq[j] = d_->qvel[vadr_[j]] + noise(n.joint_velocity_std_radps);
@@ -214,10 +236,8 @@ const SensorReading& MujocoSim::sense() {
   }
   reading_.imu.quat_wxyz = Eigen::Vector4d(quat.w(), quat.x(), quat.y(), quat.z());
   for (int i = 0; i < 3; ++i) {
-    reading_.imu.gyro_radps[i] =
-        s[sensor_gyro_ + i] + n.gyro_bias_radps[i] + noise(n.gyro_std_radps);
-    reading_.imu.acc_mps2[i] =
-        s[sensor_acc_ + i] + n.accelerometer_bias_mps2[i] + noise(n.accelerometer_std_mps2);
+    reading_.imu.gyro_radps[i] = s[sensor_gyro_ + i] + gyro_bias_[i] + noise(n.gyro_std_radps);
+    reading_.imu.acc_mps2[i] = s[sensor_acc_ + i] + acc_bias_[i] + noise(n.accelerometer_std_mps2);
   }
   return reading_;
 }

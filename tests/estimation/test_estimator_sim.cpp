@@ -12,6 +12,8 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/estimation/state_estimator.hpp"
@@ -242,6 +244,98 @@ TEST(EstimatorSim, SlippingWheelIsRejectedAndTheVelocityStaysBounded) {
   EXPECT_GT(rejected_slip, 0);
   EXPECT_LT(e.rms_velocity_mps, 0.08);
   EXPECT_LT(e.max_velocity_error_mps, 0.3);
+}
+
+/// One recorded 1 kHz sample: what the estimator reads and the truth.
+struct RecordedSample {
+  EstimatorInput in;
+  Eigen::VectorXd q, v;
+  Eigen::Vector3d gyro_bias, acc_bias;
+};
+
+/// The errors of an estimator replayed on a recording (from `from_s` on).
+struct ReplayErrors {
+  double rms_velocity_mps = 0.0, rms_tilt_rad = 0.0;
+  double gyro_bias_error_radps = 0.0, acc_bias_error_mps2 = 0.0;  ///< at the end, norms
+};
+
+ReplayErrors replay(const rbd::RobotModel& robot, const StateEstimatorConfig& cfg,
+                    const std::vector<RecordedSample>& rec, double from_s) {
+  StateEstimator est(robot, cfg);
+  est.reset(rec.front().q.head<3>(), rec.front().v.head<3>());
+  ReplayErrors e;
+  double se_v = 0.0, se_t = 0.0;
+  long n = 0;
+  for (const RecordedSample& s : rec) {
+    const EstimatorOutput& o = est.update(s.in);
+    if (s.in.time_s < from_s) continue;
+    se_v += (o.state.v.head<3>() - s.v.head<3>()).squaredNorm();
+    const Eigen::Matrix3d Rt =
+        Eigen::Quaterniond(s.q[3], s.q[4], s.q[5], s.q[6]).toRotationMatrix();
+    const Eigen::Matrix3d Re =
+        Eigen::Quaterniond(o.state.q[3], o.state.q[4], o.state.q[5], o.state.q[6])
+            .toRotationMatrix();
+    const Eigen::Vector3d gt = Rt.row(2).transpose(), ge = Re.row(2).transpose();
+    se_t += std::pow(std::atan2(gt.cross(ge).norm(), gt.dot(ge)), 2);
+    ++n;
+  }
+  e.rms_velocity_mps = std::sqrt(se_v / n);
+  e.rms_tilt_rad = std::sqrt(se_t / n);
+  e.gyro_bias_error_radps = (est.output().gyro_bias_radps - rec.back().gyro_bias).norm();
+  e.acc_bias_error_mps2 = (est.output().accelerometer_bias_mps2 - rec.back().acc_bias).norm();
+  return e;
+}
+
+TEST(EstimatorSim, ImuBiasStatesReduceTheErrorOnARecordedRun) {
+  // 40 s of driving (0.5 m/s + 0.5 rad/s) on the true state with biased, walking IMU sensors,
+  // recorded at 1 kHz; the estimator replayed on it with and without its bias states.
+  test::ClosedLoopRig r;
+  r.sim_cfg.noise = sim::SensorNoise::tron1WithImuBias();
+  r.start();
+  std::vector<RecordedSample> rec;
+  rec.reserve(40001);
+  long step = 0;
+  r.loop->run(40.0, [&] {
+    driveCommand(*r.ctrl, r.sim->time());
+    if (++step % 4) return;
+    RecordedSample s;
+    const sim::SensorReading& m = r.sim->sense();
+    s.in.time_s = m.time_s;
+    s.in.imu = {m.imu.quat_wxyz, m.imu.gyro_radps, m.imu.acc_mps2};
+    s.in.joint_q = m.q;
+    s.in.joint_dq = m.dq;
+    for (int i = 0; i < 2; ++i) s.in.modes[i] = r.ctrl->wbcReference().wheels[i].mode;
+    s.q.resize(r.robot.nq());
+    s.v.resize(r.robot.nv());
+    r.sim->trueState(s.q, s.v);
+    s.gyro_bias = r.sim->gyroBias();
+    s.acc_bias = r.sim->accelerometerBias();
+    rec.push_back(std::move(s));
+  });
+  ASSERT_GT(rec.back().q[2], 0.6) << "fell";
+  StateEstimatorConfig off;
+  off.gyro_bias_time_constant_s = 0.0;
+  off.initial_accelerometer_bias_std_mps2 = 0.0;
+  const double from_s = 20.0;  // after the bias states have converged (tau_b = 10 s)
+  const ReplayErrors with = replay(r.robot, StateEstimatorConfig{}, rec, from_s);
+  const ReplayErrors without = replay(r.robot, off, rec, from_s);
+  const double gb = rec.back().gyro_bias.norm(), ab = rec.back().acc_bias.norm();
+  std::printf(
+      "IMU bias (gyro %.4f rad/s, acc %.3f m/s^2 at the end), 20-40 s: with bias states RMS "
+      "velocity %.4f m/s, roll/pitch %.4f rad, bias errors %.4f rad/s, %.3f m/s^2; without RMS "
+      "velocity %.4f m/s, roll/pitch %.4f rad\n",
+      gb, ab, with.rms_velocity_mps, with.rms_tilt_rad, with.gyro_bias_error_radps,
+      with.acc_bias_error_mps2, without.rms_velocity_mps, without.rms_tilt_rad);
+  RecordProperty("with_rms_velocity_mps", std::to_string(with.rms_velocity_mps));
+  RecordProperty("without_rms_velocity_mps", std::to_string(without.rms_velocity_mps));
+  RecordProperty("with_rms_tilt_rad", std::to_string(with.rms_tilt_rad));
+  RecordProperty("without_rms_tilt_rad", std::to_string(without.rms_tilt_rad));
+  EXPECT_LT(with.gyro_bias_error_radps, 0.3 * gb);
+  EXPECT_LT(with.acc_bias_error_mps2, 0.3 * ab);
+  EXPECT_LT(with.rms_velocity_mps, 0.8 * without.rms_velocity_mps);
+  EXPECT_LT(with.rms_tilt_rad, 0.8 * without.rms_tilt_rad);
+  EXPECT_LT(with.rms_velocity_mps, 0.05);
+  EXPECT_LT(with.rms_tilt_rad, 0.01);
 }
 
 TEST(EstimatorSim, ClosedLoopOnTheEstimateDrives) {

@@ -34,6 +34,20 @@ struct StateEstimatorConfig {
   /// instead of following the IMU's own heading).
   double yaw_time_constant_s = 0.5;
 
+  // ---- IMU bias states -------------------------------------------------------------------------
+  /// Gyro bias (IMU frame): the attitude filter's integral state. It integrates the correction
+  /// the filter applies, over this time constant [s]; with the attitude time constant tau the
+  /// error dynamics are s^2 + s / tau + 1 / (tau tau_b) (slow pole about 1 / tau_b for tau_b >>
+  /// tau). 0 estimates no gyro bias. Yaw's bias is estimated only with yaw_time_constant_s > 0.
+  double gyro_bias_time_constant_s = 10.0;
+  /// The gyro bias estimate is held within +- this per axis [rad/s].
+  double max_gyro_bias_radps = 0.1;
+  /// Accelerometer bias (IMU frame): three more states of the Kalman filter, a random walk of
+  /// this density [m/s^2 / sqrt(s)]. With initial_accelerometer_bias_std_mps2 = 0 the bias is
+  /// not estimated (it stays 0).
+  double accelerometer_bias_walk_mps2_per_sqrt_s = 3e-3;
+  double initial_accelerometer_bias_std_mps2 = 0.1;
+
   // ---- position / velocity Kalman filter -------------------------------------------------------
   /// Process noise of the acceleration [m/s^2] (the accelerometer's noise plus what the model
   /// leaves out: attitude error times gravity, vibration), white per step: each step adds

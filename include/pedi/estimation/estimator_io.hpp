@@ -36,6 +36,11 @@ struct EstimatorOutput {
   WbcState state;
   /// Variances of the Kalman filter: base position (3) and velocity (3), W.
   Eigen::Matrix<double, 6, 1> variance = Eigen::Matrix<double, 6, 1>::Zero();
+  /// IMU bias estimates (IMU frame): the gyro's (attitude filter) and the accelerometer's
+  /// (Kalman filter, with its variances); zero where not estimated.
+  Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accelerometer_bias_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d accelerometer_bias_variance = Eigen::Vector3d::Zero();
   /// Per wheel, in [0, 1]: 0 for a Swing wheel or one whose velocity innovation failed the gate
   /// (slipping, or on a moving surface), rising to 1 while it passes.
   std::array<double, 2> contact_trust{0.0, 0.0};

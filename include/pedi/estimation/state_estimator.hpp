@@ -10,9 +10,11 @@
 //   const pedi::EstimatorOutput& out = est.update(in);
 //   ctrl.computeTorques(t, out.state);
 //
-// Orientation: the gyro integrated and pulled towards the IMU's orientation (a complementary
-// filter); angular velocity: the gyro. Base position and velocity: a linear Kalman filter
-// predicted with the accelerometer (rotated to W, gravity removed) and corrected, per wheel in
+// Orientation: the gyro, less its bias estimate, integrated and pulled towards the IMU's
+// orientation (a complementary filter whose integral state is the gyro bias); angular velocity:
+// the gyro less its bias. Base position and velocity and the accelerometer bias: a linear Kalman
+// filter predicted with the accelerometer (less its bias, rotated to W, gravity removed) and
+// corrected, per wheel in
 // contact, by the base velocity its rolling implies (WheelOdometry) and by its contact height;
 // a chi-square gate on each wheel's velocity innovation rejects a slipping wheel. Joints: the
 // encoders. x-y position is dead reckoning and drifts; yaw is the IMU's (or the gyro's) heading.
@@ -56,10 +58,11 @@ class StateEstimator {
   WheelOdometry odo_;
   EstimatorOutput out_;
   Eigen::VectorXd q_, v_;          ///< kinematics input (estimate + sensors)
-  Eigen::Matrix<double, 6, 1> x_;  ///< [p_B; v_B] (W)
-  Eigen::Matrix<double, 6, 6> P_;
-  Eigen::Vector4d quat_ = Eigen::Vector4d(1, 0, 0, 0);  ///< w, x, y, z
-  Eigen::Matrix<double, 3, Eigen::Dynamic> Jrest_;      ///< workspace 3 x (nv - 3)
+  Eigen::Matrix<double, 9, 1> x_;  ///< [p_B; v_B (W); accelerometer bias (IMU frame)]
+  Eigen::Matrix<double, 9, 9> P_;
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero();  ///< IMU frame
+  Eigen::Vector4d quat_ = Eigen::Vector4d(1, 0, 0, 0);   ///< w, x, y, z
+  Eigen::Matrix<double, 3, Eigen::Dynamic> Jrest_;       ///< workspace 3 x (nv - 3)
   double t_last_ = 0.0;
   bool started_ = false;  ///< a first valid sample has set the orientation and time
 };

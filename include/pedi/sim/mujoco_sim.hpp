@@ -50,19 +50,27 @@ struct JointCommand {
   static JointCommand zero(int n);
 };
 
-/// Gaussian white noise (standard deviations) and constant biases of the sensors.
+/// Gaussian white noise (standard deviations) and biases of the sensors. A bias starts at its
+/// initial value at reset() and then walks: each sense() adds walk * sqrt(elapsed time) * N(0, 1)
+/// per axis, from the same seeded generator as the white noise (MujocoSim::imuBias()).
 struct SensorNoise {
   double joint_position_std_rad = 0.0;
   double joint_velocity_std_radps = 0.0;
   double orientation_std_rad = 0.0;  ///< per axis, a small rotation applied to the true quaternion
   double gyro_std_radps = 0.0;
   double accelerometer_std_mps2 = 0.0;
-  Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();
-  Eigen::Vector3d accelerometer_bias_mps2 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d gyro_bias_radps = Eigen::Vector3d::Zero();          ///< initial value
+  Eigen::Vector3d accelerometer_bias_mps2 = Eigen::Vector3d::Zero();  ///< initial value
+  double gyro_bias_walk_radps_per_sqrt_s = 0.0;
+  double accelerometer_bias_walk_mps2_per_sqrt_s = 0.0;
 
   /// The noise of the LimX Gazebo simulation's IMU (variances 0.0012 orientation, 0.0004 gyro,
-  /// 0.01 accelerometer) and encoder noise of 1e-3 rad, 1e-2 rad/s.
+  /// 0.01 accelerometer) and encoder noise of 1e-3 rad, 1e-2 rad/s; no bias (that model has none).
   static SensorNoise tron1();
+  /// tron1() plus MEMS-IMU biases (Tron1's are not published; docs/estimation.md): gyro
+  /// (0.01, -0.008, 0.006) rad/s, accelerometer (0.15, -0.1, 0.12) m/s^2, walking at
+  /// 1e-3 rad/s/sqrt(s) and 3e-3 m/s^2/sqrt(s).
+  static SensorNoise tron1WithImuBias();
 };
 
 struct MujocoSimConfig {
@@ -126,6 +134,10 @@ class MujocoSim {
   void trueState(Eigen::Ref<Eigen::VectorXd> q, Eigen::Ref<Eigen::VectorXd> v) const;
   /// Encoders and IMU at the current time, with the configured noise. No allocation.
   const SensorReading& sense();
+  /// The IMU biases of the last sense() (the truth an estimator's bias states are checked
+  /// against).
+  const Eigen::Vector3d& gyroBias() const { return gyro_bias_; }
+  const Eigen::Vector3d& accelerometerBias() const { return acc_bias_; }
   /// Pose and linear velocity of a body with a free joint (e.g. "object"). Throws if absent.
   BodyState bodyState(const std::string& body) const;
   /// Places a free body (position, identity orientation, at rest).
@@ -157,6 +169,8 @@ class MujocoSim {
   int sensor_quat_ = -1, sensor_gyro_ = -1, sensor_acc_ = -1;
   Eigen::Vector3d push_force_ = Eigen::Vector3d::Zero();
   double push_until_ = -1.0;
+  Eigen::Vector3d gyro_bias_ = Eigen::Vector3d::Zero(), acc_bias_ = Eigen::Vector3d::Zero();
+  double bias_time_s_ = 0.0;  ///< time the biases were last walked to
   std::mt19937 rng_;
   std::normal_distribution<double> gauss_{0.0, 1.0};
 };
