@@ -32,6 +32,16 @@ ClosedLoopRunner::ClosedLoopRunner(MujocoSim& sim, LocomotionController& control
     est_in_.joint_q = Eigen::VectorXd::Zero(nj);
     est_in_.joint_dq = Eigen::VectorXd::Zero(nj);
   }
+  if (cfg_.observe_object) {
+    if (!cfg_.use_estimator || cfg_.object_state_body.empty())
+      throw std::invalid_argument(
+          "ClosedLoopRunner: observe_object needs use_estimator and object_state_body");
+    object_observer_ = std::make_unique<ObjectObserver>(cfg_.object_observer);
+  }
+  if (!cfg_.object_state_body.empty()) {
+    cfg_.object_observer.validate();
+    sim_.bodyState(cfg_.object_state_body);  // throws when the body is missing
+  }
   restart();
   if (cfg_.planner_thread) ctrl_.startPlannerThread();
 }
@@ -48,6 +58,9 @@ void ClosedLoopRunner::restart() {
   activate_at_ = -1.0;
   sim_.trueState(state_.q, state_.v);
   if (estimator_) estimator_->reset(state_.q.head<3>(), state_.v.head<3>());
+  updateObjectState();
+  if (object_observer_)
+    object_observer_->reset(object_state_.position_m, object_state_.velocity_mps);
   wall_start_ = Clock::now();
 }
 
@@ -70,6 +83,7 @@ void ClosedLoopRunner::step() {
     } else {
       sim_.trueState(state_.q, state_.v);
     }
+    updateObjectState();
     timing_.state_s += since(t0);
     next_state_ = t_start_ + static_cast<double>(++state_ticks_) / cfg_.state_rate_hz;
   }
@@ -119,6 +133,25 @@ void ClosedLoopRunner::step() {
     while (Clock::now() < due) {
     }
   }
+}
+
+void ClosedLoopRunner::updateObjectState() {
+  if (cfg_.object_state_body.empty()) return;
+  const Eigen::Vector3d& axis = cfg_.object_observer.axis_W;
+  if (!object_observer_ || !estimator_->output().steps) {
+    const BodyState b = sim_.bodyState(cfg_.object_state_body);
+    object_state_ = {axis.dot(b.position_W), axis.dot(b.velocity_W), ObjectObserverStatus::Tracking,
+                     false};
+    return;
+  }
+  int wheel = -1;
+  for (int i = 0; i < 2 && wheel < 0; ++i)
+    if (ctrl_.wbcReference().wheels[i].mode == ContactMode::Object) wheel = i;
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  if (wheel >= 0) force = ctrl_.wbc().command().force[wheel];
+  objectObserverInput(*estimator_, axis, est_in_.time_s, wheel, force, object_in_);
+  const ObjectObserverOutput& o = object_observer_->update(object_in_);
+  object_state_ = {o.position_m, o.velocity_mps, o.status, true};
 }
 
 void ClosedLoopRunner::run(double seconds, const std::function<void()>& each_step) {

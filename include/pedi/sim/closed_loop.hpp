@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "pedi/control/locomotion_controller.hpp"
+#include "pedi/estimation/object_observer.hpp"
 #include "pedi/estimation/state_estimator.hpp"
 #include "pedi/sim/mujoco_sim.hpp"
 
@@ -45,6 +46,23 @@ struct ClosedLoopConfig {
   double object_rate_hz = 250.0;
   double object_position_noise_std_m = 0.0;
   std::uint32_t object_noise_seed = 7;
+  /// The slid object's state along object_observer.axis_W (objectState()). Empty: no object.
+  /// Otherwise the simulated truth of this free body, or, with observe_object, the
+  /// ObjectObserver's estimate from the robot's own sensors (needs use_estimator): at each state
+  /// tick the wheel whose WBC reference mode is Object, its contact point velocity from the
+  /// estimate, and the WBC's last contact force on it. The observer starts at the truth at
+  /// restart().
+  std::string object_state_body;
+  bool observe_object = false;
+  ObjectObserverConfig object_observer;
+};
+
+/// The slid object along its axis, as the runner hands it to a pedipulation controller.
+struct ObjectAxisState {
+  double position_m = 0.0, velocity_mps = 0.0;  ///< along the axis (axis . p, axis . v)
+  /// Observer status (truth: Tracking).
+  ObjectObserverStatus status = ObjectObserverStatus::NoContact;
+  bool observed = false;  ///< from the ObjectObserver (else the simulated truth)
 };
 
 /// Where the time of a run went (wall seconds).
@@ -76,6 +94,11 @@ class ClosedLoopRunner {
   const WbcState& state() const { return state_; }
   /// The estimator (use_estimator), else nullptr.
   const StateEstimator* estimator() const { return estimator_.get(); }
+  /// The object observer (observe_object), else nullptr.
+  const ObjectObserver* objectObserver() const { return object_observer_.get(); }
+  /// The object along its axis at the last state tick (config object_state_body); zero when
+  /// none is configured.
+  const ObjectAxisState& objectState() const { return object_state_; }
   /// The WBC's latest command (its default, the damping fallback, before the first tick).
   const WbcCommand& lastWbcCommand() const { return ctrl_.wbc().command(); }
   const ClosedLoopTiming& timing() const { return timing_; }
@@ -83,12 +106,17 @@ class ClosedLoopRunner {
   LocomotionController& controller() { return ctrl_; }
 
  private:
+  void updateObjectState();
+
   MujocoSim& sim_;
   LocomotionController& ctrl_;
   ClosedLoopConfig cfg_;
   WbcState state_;
   std::unique_ptr<StateEstimator> estimator_;
   EstimatorInput est_in_;
+  std::unique_ptr<ObjectObserver> object_observer_;
+  ObjectObserverInput object_in_;
+  ObjectAxisState object_state_;
   JointCommand joint_cmd_;
   double next_state_ = 0.0, next_wbc_ = 0.0, next_nmpc_ = 0.0, next_object_ = 0.0;
   double activate_at_ = -1.0;  ///< when the pending NMPC plan reaches the WBC (< 0: none)
