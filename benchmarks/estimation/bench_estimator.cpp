@@ -1,5 +1,7 @@
-// One StateEstimator::update() step: attitude filter, Kalman prediction, forward kinematics,
-// both wheels' rolling and height measurements (both wheels in contact, the common case).
+// One StateEstimator::update() step: attitude filter with its gyro bias, Kalman prediction
+// (position, velocity, accelerometer bias), forward kinematics, both wheels' rolling and height
+// measurements (both wheels in contact, the common case). And one ObjectObserver step with its
+// input from the estimator (the right wheel on the object).
 #include <benchmark/benchmark.h>
 
 #include "common/bench_context.hpp"
@@ -9,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "pedi/estimation/object_observer.hpp"
 #include "pedi/estimation/state_estimator.hpp"
 #include "pedi/rbd/robot_model.hpp"
 
@@ -56,6 +59,22 @@ void BM_StateEstimatorUpdate(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_StateEstimatorUpdate)->Unit(benchmark::kMicrosecond);
+
+void BM_ObjectObserverUpdate(benchmark::State& state) {
+  pedi::StateEstimator est(tron1());
+  std::vector<pedi::EstimatorInput> in = inputs(1000);
+  in[0].modes = {pedi::ContactMode::Ground, pedi::ContactMode::Object};
+  est.update(in[0]);
+  pedi::ObjectObserver obs;
+  pedi::ObjectObserverInput oin;
+  const Eigen::Vector3d force(-30.0, 0.0, 100.0);
+  long k = 0;
+  for (auto _ : state) {
+    pedi::objectObserverInput(est, obs.config().axis_W, 1e-3 * ++k, 1, force, oin);
+    benchmark::DoNotOptimize(obs.update(oin));
+  }
+}
+BENCHMARK(BM_ObjectObserverUpdate)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 
