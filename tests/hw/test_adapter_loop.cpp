@@ -7,6 +7,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+
+#include "pedi/rbd/algorithms.hpp"
 
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/estimation/state_estimator.hpp"
@@ -86,6 +89,90 @@ TEST(Tron1AdapterLoop, MujocoRobotStandsTwoSecondsThroughTheSdkMessages) {
   EXPECT_FALSE(guard.damping());
   EXPECT_EQ(estimator_rejects, 0);
   EXPECT_EQ(ctrl.stats().wbc_failures, 0);
+}
+
+/// Tron1 crouched on its wheels (hip 0.4 rad, knee 1.2 rad, mirrored on the right: the wheel
+/// axles under the base, the base about 0.23 m below its standing height), at rest and unpowered.
+Eigen::VectorXd crouchedConfiguration(const rbd::RobotModel& robot) {
+  Eigen::VectorXd q = robot.neutralConfiguration();
+  for (const rbd::Joint& j : robot.joints()) {
+    const double side = j.name.find("_R_") != std::string::npos ? -1.0 : 1.0;
+    if (j.name.rfind("hip", 0) == 0) q[j.idx_q] = 0.4 * side;
+    if (j.name.rfind("knee", 0) == 0) q[j.idx_q] = 1.2 * side;
+  }
+  rbd::RobotData d(robot);
+  rbd::forwardKinematics(robot, d, q, Eigen::VectorXd::Zero(robot.nv()));
+  q[2] = -rbd::framePlacement(robot, d, robot.frameId("wheel_L_Link")).p.z() + 0.127 + 0.001;
+  return q;
+}
+
+TEST(Tron1AdapterLoop, StandsUpFromACrouchThroughTheSoftStart) {
+  // Power-on in a crouch: the SafetyGuard's soft start ramps the controller's torques in over
+  // 0.2 s while the controller holds the crouch height (torso_height_offset_m), then the
+  // offset ramps to 0 over 2 s (from 0.5 s) and the robot stands 1.5 s.
+  const rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
+  const LocomotionConfig cfg = LocomotionConfig::tron1();
+  sim::MujocoSim sim(sim::sceneFile("scene_flat.xml"), robot);
+  const Eigen::VectorXd q_stand =
+      sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m);
+  const Eigen::VectorXd q_crouch = crouchedConfiguration(robot);
+  sim.reset(q_crouch);
+  LocomotionController ctrl(robot, rbd::trbParamsFromUrdf(robot), cfg);
+  StateEstimator est(robot);
+  const JointMap map(robot);
+  SafetyConfig safety;
+  safety.soft_start_s = 0.2;
+  SafetyGuard guard(robot, map, safety);
+  Eigen::VectorXd q(robot.nq()), v(robot.nv());
+  sim.trueState(q, v);
+  est.reset(q.head<3>(), v.head<3>());
+  WbcState state{q, v};
+  const double crouch_offset = q_crouch[2] - q_stand[2];
+  const std::uint64_t epoch = 1'700'000'000'000'000'000ull;
+  RobotState rs;
+  ImuData imu;
+  RobotCmd cmd;
+  EstimatorInput in;
+  sim::JointCommand jc = sim::JointCommand::zero(robot.numJoints());
+  double min_z = 1e9, max_pitch = 0.0, max_scale_early = 0.0, z_end = 0.0;
+  long damping_ticks = 0;
+  const int ticks = 4000;
+  for (int k = 0; k < ticks; ++k) {
+    senseAsSdk(sim, map, epoch, rs, imu);
+    toEstimatorInput(map, rs, imu, epoch, in);
+    for (int i = 0; i < 2; ++i) in.modes[i] = ctrl.wbcReference().wheels[i].mode;
+    const EstimatorOutput& out = est.update(in);
+    if (out.status == EstimatorStatus::Ok) state = out.state;
+    const double t = in.time_s;
+    LocomotionCommand c;
+    c.torso_height_offset_m = crouch_offset * (1.0 - std::clamp((t - 0.5) / 2.0, 0.0, 1.0));
+    ctrl.setCommand(c);
+    if (k % 10 == 0) {
+      ctrl.solveNmpc(t, state);
+      ctrl.activatePlan();
+    }
+    ASSERT_TRUE(toRobotCmd(map, ctrl.computeTorques(t, state).tau, rs.stamp, cmd));
+    damping_ticks += guard.apply(rs, imu, cmd) == SafetyStatus::Damping;
+    if (t < 0.1) max_scale_early = std::max(max_scale_early, guard.softStartScale());
+    commandToSim(map, cmd, jc);
+    sim.setCommand(jc);
+    for (int p = 0; p < 4; ++p) sim.step();
+    sim.trueState(q, v);
+    min_z = std::min(min_z, q[2]);
+    max_pitch = std::max(max_pitch, std::abs(sim::torsoMotion(q, v).rpy.y()));
+    z_end = q[2];
+  }
+  std::printf(
+      "stand-up: crouch base height %.3f m (offset %.3f m), lowest %.3f m, end %.3f m (standing "
+      "%.3f m), max |pitch| %.3f rad, damping ticks %ld, WBC failures %ld\n",
+      q_crouch[2], crouch_offset, min_z, z_end, q_stand[2], max_pitch, damping_ticks,
+      ctrl.stats().wbc_failures);
+  EXPECT_LT(max_scale_early, 0.51) << "the soft start did not ramp";
+  EXPECT_GT(min_z, q_crouch[2] - 0.1) << "collapsed during the soft start";
+  EXPECT_NEAR(z_end, q_stand[2], 0.03) << "did not reach the standing height";
+  EXPECT_LT(max_pitch, 0.5) << "tipped";
+  EXPECT_EQ(damping_ticks, 0) << toString(guard.tripCause());
+  EXPECT_FALSE(guard.damping());
 }
 
 }  // namespace
