@@ -18,7 +18,18 @@ std::string sceneFile(const std::string& name) {
 
 Eigen::VectorXd standingConfiguration(const rbd::RobotModel& robot, const std::string& wheel_frame,
                                       double wheel_radius_m, double clearance_m) {
+  return crouchedConfiguration(robot, 0.0, 0.0, wheel_frame, wheel_radius_m, clearance_m);
+}
+
+Eigen::VectorXd crouchedConfiguration(const rbd::RobotModel& robot, double hip_rad, double knee_rad,
+                                      const std::string& wheel_frame, double wheel_radius_m,
+                                      double clearance_m) {
   Eigen::VectorXd q = robot.neutralConfiguration();
+  for (const rbd::Joint& j : robot.joints()) {
+    const double side = j.name.find("_R_") != std::string::npos ? -1.0 : 1.0;
+    if (j.name.rfind("hip", 0) == 0) q[j.idx_q] = hip_rad * side;
+    if (j.name.rfind("knee", 0) == 0) q[j.idx_q] = knee_rad * side;
+  }
   rbd::RobotData data(robot);
   rbd::forwardKinematics(robot, data, q, Eigen::VectorXd::Zero(robot.nv()));
   const double wheel_z = rbd::framePlacement(robot, data, robot.frameId(wheel_frame)).p.z();

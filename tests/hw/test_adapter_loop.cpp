@@ -2,6 +2,7 @@
 // SDK: sense() -> RobotState + ImuData (SDK order, float, ns stamps) -> toEstimatorInput ->
 // StateEstimator -> LocomotionController -> toRobotCmd -> SafetyGuard -> RobotCmd -> the drive
 // law of the simulator (setCommand). Control at 1 kHz, the NMPC at its 100 Hz, physics at 4 kHz.
+// The robot stands from its standing pose, and stands up from a crouch through the soft start.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,9 +10,8 @@
 #include <cstdio>
 #include <string>
 
-#include "pedi/rbd/algorithms.hpp"
-
 #include "pedi/control/locomotion_controller.hpp"
+#include "pedi/control/stand_up.hpp"
 #include "pedi/estimation/state_estimator.hpp"
 #include "pedi/hw/tron1/conversions.hpp"
 #include "pedi/hw/tron1/safety_guard.hpp"
@@ -91,31 +91,18 @@ TEST(Tron1AdapterLoop, MujocoRobotStandsTwoSecondsThroughTheSdkMessages) {
   EXPECT_EQ(ctrl.stats().wbc_failures, 0);
 }
 
-/// Tron1 crouched on its wheels (hip 0.4 rad, knee 1.2 rad, mirrored on the right: the wheel
-/// axles under the base, the base about 0.23 m below its standing height), at rest and unpowered.
-Eigen::VectorXd crouchedConfiguration(const rbd::RobotModel& robot) {
-  Eigen::VectorXd q = robot.neutralConfiguration();
-  for (const rbd::Joint& j : robot.joints()) {
-    const double side = j.name.find("_R_") != std::string::npos ? -1.0 : 1.0;
-    if (j.name.rfind("hip", 0) == 0) q[j.idx_q] = 0.4 * side;
-    if (j.name.rfind("knee", 0) == 0) q[j.idx_q] = 1.2 * side;
-  }
-  rbd::RobotData d(robot);
-  rbd::forwardKinematics(robot, d, q, Eigen::VectorXd::Zero(robot.nv()));
-  q[2] = -rbd::framePlacement(robot, d, robot.frameId("wheel_L_Link")).p.z() + 0.127 + 0.001;
-  return q;
-}
-
 TEST(Tron1AdapterLoop, StandsUpFromACrouchThroughTheSoftStart) {
-  // Power-on in a crouch: the SafetyGuard's soft start ramps the controller's torques in over
-  // 0.2 s while the controller holds the crouch height (torso_height_offset_m), then the
-  // offset ramps to 0 over 2 s (from 0.5 s) and the robot stands 1.5 s.
+  // Power-on in a crouch (hip 0.4, knee 1.2 rad: the axles under the base), at rest and
+  // unpowered. The SafetyGuard's soft start ramps the controller's torques in over 0.2 s while
+  // StandUp holds the crouch height (0.5 s), then raises the torso to the stance over 2 s; the
+  // robot then stands 1.5 s.
   const rbd::RobotModel robot = rbd::RobotModel::fromUrdfFile(sim::sceneFile("tron1.urdf"));
   const LocomotionConfig cfg = LocomotionConfig::tron1();
+  const std::string& wheel = cfg.wbc.wheel_frames[0];
+  const double r_w = cfg.wbc.wheel_radius_m;
   sim::MujocoSim sim(sim::sceneFile("scene_flat.xml"), robot);
-  const Eigen::VectorXd q_stand =
-      sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m);
-  const Eigen::VectorXd q_crouch = crouchedConfiguration(robot);
+  const Eigen::VectorXd q_stand = sim::standingConfiguration(robot, wheel, r_w);
+  const Eigen::VectorXd q_crouch = sim::crouchedConfiguration(robot, 0.4, 1.2, wheel, r_w);
   sim.reset(q_crouch);
   LocomotionController ctrl(robot, rbd::trbParamsFromUrdf(robot), cfg);
   StateEstimator est(robot);
@@ -123,11 +110,13 @@ TEST(Tron1AdapterLoop, StandsUpFromACrouchThroughTheSoftStart) {
   SafetyConfig safety;
   safety.soft_start_s = 0.2;
   SafetyGuard guard(robot, map, safety);
+  StandUp up;  // hold 0.5 s, rise 2 s
   Eigen::VectorXd q(robot.nq()), v(robot.nv());
   sim.trueState(q, v);
   est.reset(q.head<3>(), v.head<3>());
   WbcState state{q, v};
-  const double crouch_offset = q_crouch[2] - q_stand[2];
+  const double crouch_offset = crouchHeightOffset(robot, q_crouch, wheel);
+  ASSERT_TRUE(up.start(0.0, crouch_offset));
   const std::uint64_t epoch = 1'700'000'000'000'000'000ull;
   RobotState rs;
   ImuData imu;
@@ -136,16 +125,15 @@ TEST(Tron1AdapterLoop, StandsUpFromACrouchThroughTheSoftStart) {
   sim::JointCommand jc = sim::JointCommand::zero(robot.numJoints());
   double min_z = 1e9, max_pitch = 0.0, max_scale_early = 0.0, z_end = 0.0;
   long damping_ticks = 0;
-  const int ticks = 4000;
-  for (int k = 0; k < ticks; ++k) {
-    senseAsSdk(sim, map, epoch, rs, imu);
+  for (int k = 0; k < 4000; ++k) {
+    sim::senseAsSdk(sim, map, epoch, rs, imu);
     toEstimatorInput(map, rs, imu, epoch, in);
     for (int i = 0; i < 2; ++i) in.modes[i] = ctrl.wbcReference().wheels[i].mode;
     const EstimatorOutput& out = est.update(in);
     if (out.status == EstimatorStatus::Ok) state = out.state;
     const double t = in.time_s;
     LocomotionCommand c;
-    c.torso_height_offset_m = crouch_offset * (1.0 - std::clamp((t - 0.5) / 2.0, 0.0, 1.0));
+    c.torso_height_offset_m = up.heightOffset(t);
     ctrl.setCommand(c);
     if (k % 10 == 0) {
       ctrl.solveNmpc(t, state);
@@ -154,7 +142,7 @@ TEST(Tron1AdapterLoop, StandsUpFromACrouchThroughTheSoftStart) {
     ASSERT_TRUE(toRobotCmd(map, ctrl.computeTorques(t, state).tau, rs.stamp, cmd));
     damping_ticks += guard.apply(rs, imu, cmd) == SafetyStatus::Damping;
     if (t < 0.1) max_scale_early = std::max(max_scale_early, guard.softStartScale());
-    commandToSim(map, cmd, jc);
+    sim::toJointCommand(map, cmd, jc);
     sim.setCommand(jc);
     for (int p = 0; p < 4; ++p) sim.step();
     sim.trueState(q, v);
@@ -167,6 +155,8 @@ TEST(Tron1AdapterLoop, StandsUpFromACrouchThroughTheSoftStart) {
       "%.3f m), max |pitch| %.3f rad, damping ticks %ld, WBC failures %ld\n",
       q_crouch[2], crouch_offset, min_z, z_end, q_stand[2], max_pitch, damping_ticks,
       ctrl.stats().wbc_failures);
+  EXPECT_EQ(up.phase(4.0), StandUpPhase::Standing);
+  EXPECT_NEAR(crouch_offset, q_crouch[2] - q_stand[2], 1e-9);
   EXPECT_LT(max_scale_early, 0.51) << "the soft start did not ramp";
   EXPECT_GT(min_z, q_crouch[2] - 0.1) << "collapsed during the soft start";
   EXPECT_NEAR(z_end, q_stand[2], 0.03) << "did not reach the standing height";

@@ -31,6 +31,12 @@ std::string sceneFile(const std::string& name);
 /// base upright at the origin with the lowest wheel point `clearance_m` above the ground.
 Eigen::VectorXd standingConfiguration(const rbd::RobotModel& robot, const std::string& wheel_frame,
                                       double wheel_radius_m, double clearance_m = 0.001);
+/// The same with Tron1's legs bent: joints named hip_* at hip_rad and knee_* at knee_rad (the
+/// right leg's, *_R_*, mirrored), the base upright and lowered until the wheel touches. Hip 0.4,
+/// knee 1.2 rad is a crouch with the axles under the base.
+Eigen::VectorXd crouchedConfiguration(const rbd::RobotModel& robot, double hip_rad, double knee_rad,
+                                      const std::string& wheel_frame, double wheel_radius_m,
+                                      double clearance_m = 0.001);
 
 /// Torso motion read from a full state (rbd convention): what the examples report.
 struct TorsoMotion {
