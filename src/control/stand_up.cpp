@@ -2,20 +2,17 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
+#include "common/config_checks.hpp"
 #include "pedi/rbd/algorithms.hpp"
 
 namespace pedi {
 
 void StandUpConfig::validate() const {
-  auto require = [](bool ok, const char* what) {
-    if (!ok) throw std::invalid_argument(std::string("StandUpConfig: ") + what);
-  };
-  require(std::isfinite(hold_s) && hold_s >= 0.0, "hold_s must be >= 0");
-  require(std::isfinite(rise_s) && rise_s > 0.0, "rise_s must be positive");
-  require(std::isfinite(min_offset_m) && min_offset_m < 0.0, "min_offset_m must be negative");
+  auto require = [](bool ok, const char* what) { detail::require(ok, "StandUpConfig", what); };
+  require(detail::isNonNegative(hold_s), "hold_s must be >= 0");
+  require(detail::isPositive(rise_s), "rise_s must be positive");
+  require(detail::isPositive(-min_offset_m), "min_offset_m must be negative");
 }
 
 const char* toString(StandUpPhase phase) {

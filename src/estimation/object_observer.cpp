@@ -2,40 +2,37 @@
 
 #include <algorithm>
 #include <cmath>
-#include <stdexcept>
-#include <string>
 
+#include "common/config_checks.hpp"
 #include "pedi/estimation/state_estimator.hpp"
 
 namespace pedi {
 
 namespace {
-void require(bool ok, const char* what) {
-  if (!ok) throw std::invalid_argument(std::string("ObjectObserverConfig: ") + what);
-}
-bool positive(double x) { return std::isfinite(x) && x > 0.0; }
-bool nonNegative(double x) { return std::isfinite(x) && x >= 0.0; }
+void require(bool ok, const char* what) { detail::require(ok, "ObjectObserverConfig", what); }
+using detail::isNonNegative;
+using detail::isPositive;
 }  // namespace
 
 void ObjectObserverConfig::validate() const {
   require(axis_W.allFinite() && std::abs(axis_W.norm() - 1.0) < 1e-9,
           "axis_W must be a unit vector");
   require(std::abs(axis_W.z()) < 1e-9, "axis_W must be horizontal");
-  require(positive(object_mass_kg), "object_mass_kg must be positive");
-  require(nonNegative(friction_object_ground), "friction_object_ground must be >= 0");
-  require(positive(gravity_mps2), "gravity_mps2 must be positive");
-  require(positive(acceleration_process_std_mps2),
+  require(isPositive(object_mass_kg), "object_mass_kg must be positive");
+  require(isNonNegative(friction_object_ground), "friction_object_ground must be >= 0");
+  require(isPositive(gravity_mps2), "gravity_mps2 must be positive");
+  require(isPositive(acceleration_process_std_mps2),
           "acceleration_process_std_mps2 must be positive");
-  require(nonNegative(disturbance_walk_mps2_per_sqrt_s),
+  require(isNonNegative(disturbance_walk_mps2_per_sqrt_s),
           "disturbance_walk_mps2_per_sqrt_s must be >= 0");
-  require(nonNegative(initial_disturbance_std_mps2), "initial_disturbance_std_mps2 must be >= 0");
-  require(positive(contact_velocity_std_mps), "contact_velocity_std_mps must be positive");
-  require(positive(gate_chi2), "gate_chi2 must be positive");
+  require(isNonNegative(initial_disturbance_std_mps2), "initial_disturbance_std_mps2 must be >= 0");
+  require(isPositive(contact_velocity_std_mps), "contact_velocity_std_mps must be positive");
+  require(isPositive(gate_chi2), "gate_chi2 must be positive");
   require(lost_after_steps >= 1, "lost_after_steps must be >= 1");
   require(regain_after_steps >= 1, "regain_after_steps must be >= 1");
-  require(positive(lost_velocity_std_cap_mps), "lost_velocity_std_cap_mps must be positive");
-  require(nonNegative(initial_velocity_std_mps), "initial_velocity_std_mps must be >= 0");
-  require(positive(max_dt_s), "max_dt_s must be positive");
+  require(isPositive(lost_velocity_std_cap_mps), "lost_velocity_std_cap_mps must be positive");
+  require(isNonNegative(initial_velocity_std_mps), "initial_velocity_std_mps must be >= 0");
+  require(isPositive(max_dt_s), "max_dt_s must be positive");
 }
 
 const char* toString(ObjectObserverStatus status) {

@@ -129,14 +129,17 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
     const Eigen::Vector3d a = R * (in.imu.acc_mps2 - x_.tail<3>()) + robot_.gravity;
     x_.head<3>() += dt * x_.segment<3>(3) + 0.5 * dt * dt * a;
     x_.segment<3>(3) += dt * a;
-    Eigen::Matrix<double, 9, 9> F = Eigen::Matrix<double, 9, 9>::Identity();
-    F.block<3, 3>(0, 3).diagonal().setConstant(dt);
-    F.block<3, 3>(0, 6) = -0.5 * dt * dt * R;
-    F.block<3, 3>(3, 6) = -dt * R;
+    // P <- F P F^T with F = [I, dt I, A; 0, I, B; 0, 0, I], B = -dt R, A = dt B / 2, by blocks
+    // (in place: each block row / column is updated from ones not yet changed).
+    const Eigen::Matrix3d B = -dt * R, A = 0.5 * dt * B;
+    P_.topRows<3>() += dt * P_.middleRows<3>(3);
+    P_.topRows<3>().noalias() += A * P_.bottomRows<3>();
+    P_.middleRows<3>(3).noalias() += B * P_.bottomRows<3>();
+    P_.leftCols<3>() += dt * P_.middleCols<3>(3);
+    P_.leftCols<3>().noalias() += P_.rightCols<3>() * A.transpose();
+    P_.middleCols<3>(3).noalias() += P_.rightCols<3>() * B.transpose();
     const double s = cfg_.acceleration_process_std_mps2;
     const double gp = 0.5 * dt * dt * s, gv = dt * s;
-    const Eigen::Matrix<double, 9, 9> FP = F * P_;
-    P_.noalias() = FP * F.transpose();
     P_.block<3, 3>(0, 0).diagonal().array() += gp * gp;
     P_.block<3, 3>(3, 3).diagonal().array() += gv * gv;
     P_.block<3, 3>(0, 3).diagonal().array() += gp * gv;
