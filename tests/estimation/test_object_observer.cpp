@@ -8,9 +8,11 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "common/alloc_counter.hpp"
 #include "pedi/estimation/object_observer.hpp"
+#include "pedi/estimation/state_estimator.hpp"
 
 namespace pedi {
 namespace {
@@ -122,13 +124,21 @@ TEST(ObjectObserver, ConfigurationIsValidated) {
 
 TEST(ObjectObserver, UpdateDoesNotAllocate) {
   if (!test::allocationCountingAvailable()) GTEST_SKIP() << "allocation counting unavailable";
+  const rbd::RobotModel robot =
+      rbd::RobotModel::fromUrdfFile(std::string(PEDI_SOURCE_DIR) + "/models/tron1/tron1.urdf");
+  StateEstimator est(robot);
+  EstimatorInput ein;
+  ein.imu.acc_mps2 = Eigen::Vector3d(0.0, 0.0, 9.81);
+  ein.joint_q = Eigen::VectorXd::Zero(robot.numJoints());
+  ein.joint_dq = Eigen::VectorXd::Zero(robot.numJoints());
+  est.update(ein);
   ObjectObserver obs;
   ObjectObserverInput in;
   test::AllocationCounter c;
   for (int k = 0; k < 300; ++k) {
-    in.time_s = k * kDt;
-    in.wheel_on_object = (k / 50) % 2 == 0;
-    in.contact_velocity_W.x() = k > 150 ? 1.0 : 0.0;  // tracking, contact changes, lost
+    const int wheel = (k / 50) % 2 == 0 ? 1 : -1;  // on the object, then not
+    objectObserverInput(est, obs.config().axis_W, k * kDt, wheel, Eigen::Vector3d(-10, 0, 90), in);
+    in.contact_velocity_W.x() += k > 150 ? 1.0 : 0.0;  // tracking, contact changes, lost
     obs.update(in);
   }
   in.contact_velocity_W.x() = std::nan("");

@@ -11,6 +11,7 @@
 #include <cmath>
 #include <cstdio>
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "pedi/estimation/object_observer.hpp"
@@ -146,6 +147,22 @@ TEST(ObjectObserverSim, ReportsLossOfTrackWhenTheWheelSlipsOnTheBoard) {
   EXPECT_GE(lost_at, 6.0) << "reported before the slip";
   EXPECT_LT(lost_at - slip_at, 0.05);
   EXPECT_LT(max_err_lost, 0.05);
+}
+
+TEST(ObjectObserverSim, RunnerReportsTheTruthOrNeedsTheEstimatorToObserve) {
+  test::ClosedLoopRig r;
+  r.loop_cfg.object_state_body = "object";
+  r.start("scene_scooting.xml");
+  r.run(0.1, [](double) {});
+  const sim::ObjectAxisState& o = r.loop->objectState();
+  EXPECT_FALSE(o.observed);
+  EXPECT_NEAR(o.position_m, r.sim->bodyState("object").position_W.x(), 1e-6);  // one tick old
+  EXPECT_EQ(r.loop->objectObserver(), nullptr);
+  r.loop_cfg.observe_object = true;  // without use_estimator
+  EXPECT_THROW(r.start("scene_scooting.xml"), std::invalid_argument);
+  r.loop_cfg.use_estimator = true;
+  r.loop_cfg.object_state_body = "no_such_body";
+  EXPECT_THROW(r.start("scene_scooting.xml"), std::invalid_argument);
 }
 
 }  // namespace
