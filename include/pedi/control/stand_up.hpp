@@ -54,7 +54,8 @@ class StandUp {
 };
 
 /// The base's height above the wheel centre at q minus that at the standing pose (joints at 0):
-/// the torso_height_offset_m that holds the robot where it is (negative in a crouch).
+/// the torso_height_offset_m that holds the robot where it is (negative in a crouch). A
+/// start-up call: it allocates its kinematics workspace, and throws for a missing frame.
 double crouchHeightOffset(const rbd::RobotModel& robot, const Eigen::VectorXd& q,
                           const std::string& wheel_frame);
 
