@@ -75,7 +75,8 @@ bool StateEstimator::valid(const EstimatorInput& in) const {
   if (in.joint_q.size() != nj || in.joint_dq.size() != nj) return false;
   if (!std::isfinite(in.time_s) || !in.imu.quat_wxyz.allFinite() ||
       !in.imu.gyro_radps.allFinite() || !in.imu.acc_mps2.allFinite() || !in.joint_q.allFinite() ||
-      !in.joint_dq.allFinite())
+      !in.joint_dq.allFinite() || !in.surface_velocity_W[0].allFinite() ||
+      !in.surface_velocity_W[1].allFinite())
     return false;
   const double qn = in.imu.quat_wxyz.norm();
   if (!(qn > 0.5 && qn < 1.5)) return false;
@@ -181,7 +182,8 @@ const EstimatorOutput& StateEstimator::update(const EstimatorInput& in) {
     double sm = cfg_.rolling_velocity_std_mps;
     if (in.modes[i] == ContactMode::Object) sm *= cfg_.object_velocity_std_factor;
     Rv.diagonal().array() += sm * sm;
-    const Eigen::Vector3d y = odo_.baseVelocity(i) - x_.segment<3>(3);
+    Eigen::Vector3d y = odo_.baseVelocity(i) - x_.segment<3>(3);
+    if (in.modes[i] == ContactMode::Object) y += in.surface_velocity_W[i];
     const Eigen::Matrix3d S = P_.block<3, 3>(3, 3) + Rv;
     const Eigen::Matrix3d Si = S.inverse();
     const double nis = y.dot(Si * y);

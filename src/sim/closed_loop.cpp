@@ -74,7 +74,15 @@ void ClosedLoopRunner::step() {
       est_in_.imu = {r.imu.quat_wxyz, r.imu.gyro_radps, r.imu.acc_mps2};
       est_in_.joint_q = r.q;
       est_in_.joint_dq = r.dq;
-      for (int i = 0; i < 2; ++i) est_in_.modes[i] = ctrl_.wbcReference().wheels[i].mode;
+      for (int i = 0; i < 2; ++i) {
+        est_in_.modes[i] = ctrl_.wbcReference().wheels[i].mode;
+        // A wheel on the observed object rolls on a surface moving at the observer's estimate.
+        const bool on_observed = object_observer_ && est_in_.modes[i] == ContactMode::Object &&
+                                 object_state_.status == ObjectObserverStatus::Tracking;
+        est_in_.surface_velocity_W[i] =
+            on_observed ? Eigen::Vector3d(object_state_.velocity_mps * cfg_.object_observer.axis_W)
+                        : Eigen::Vector3d::Zero();
+      }
       const EstimatorOutput& out = estimator_->update(est_in_);
       if (out.status == EstimatorStatus::Ok) {
         state_.q = out.state.q;

@@ -63,9 +63,10 @@ struct ObserverErrors {
 
 TEST(ObjectObserverSim, TracksTheBoardPushedUnderTheWheel) {
   BoardRig r;
+  WheelOdometry odo(r.robot, r.cfg.wbc.wheel_frames, r.cfg.wbc.wheel_radius_m);
   const double x0 = r.sim->bodyState("object").position_W.x();
   ObserverErrors e;
-  double se = 0.0, min_z = 1.0;
+  double se = 0.0, se_creep = 0.0, min_z = 1.0;
   long lost_before = -1;
   r.run(10.0, [&](double t) {
     r.command();
@@ -86,6 +87,9 @@ TEST(ObjectObserverSim, TracksTheBoardPushedUnderTheWheel) {
     const sim::ObjectAxisState& o = r.loop->objectState();
     const double ev = o.velocity_mps - b.velocity_W.x();
     se += ev * ev;
+    // What the measurement can see: the true contact point's velocity against the board's.
+    odo.compute(r.q, r.v);
+    se_creep += std::pow((r.v.head<3>() - odo.baseVelocity(kWheel)).x() - b.velocity_W.x(), 2);
     e.max_velocity_mps = std::max(e.max_velocity_mps, std::abs(ev));
     e.end_position_m = o.position_m - b.position_W.x();
     e.board_travel_m = std::max(e.board_travel_m, std::abs(b.position_W.x() - x0));
@@ -94,13 +98,16 @@ TEST(ObjectObserverSim, TracksTheBoardPushedUnderTheWheel) {
     ++e.samples;
   });
   e.rms_velocity_mps = std::sqrt(se / e.samples);
+  const double rms_creep = std::sqrt(se_creep / e.samples);
   const long lost_events = r.loop->objectObserver()->output().lost_track_events - lost_before;
   std::printf(
       "object observer, board pushed 5.5-9.5 s: board travel %.3f m, speed up to %.3f m/s; "
       "velocity error RMS %.4f m/s (max %.3f), position error at 10 s %.4f m; steps tracking "
-      "%ld, not %ld, lost-track events %ld; min base height %.3f m\n",
+      "%ld, not %ld, lost-track events %ld; min base height %.3f m; true contact point vs "
+      "board RMS %.4f m/s\n",
       e.board_travel_m, e.board_speed_max_mps, e.rms_velocity_mps, e.max_velocity_mps,
-      e.end_position_m, e.tracking, e.lost, lost_events, min_z);
+      e.end_position_m, e.tracking, e.lost, lost_events, min_z, rms_creep);
+  RecordProperty("rms_contact_creep_mps", std::to_string(rms_creep));
   RecordProperty("rms_velocity_mps", std::to_string(e.rms_velocity_mps));
   RecordProperty("end_position_error_m", std::to_string(e.end_position_m));
   EXPECT_GT(min_z, 0.6) << "fell";

@@ -101,6 +101,26 @@ TEST(StateEstimator, SwingWheelsAreNotUsed) {
   EXPECT_GT(est.output().variance[3], var_before) << "no wheel: the velocity variance grows";
 }
 
+TEST(StateEstimator, WheelsOnAMovingSurfaceMeasureRelativeToIt) {
+  // Both wheels on an object that moves at 0.1 m/s along x, the robot still on it: the rolling
+  // measurements say the base moves with the surface (the accelerometer sees no acceleration;
+  // the first samples' large velocity variance lets the measurement in).
+  StaticScene s = staticScene(0.0, 0.3);
+  StateEstimator est(tron1());
+  est.reset(Eigen::Vector3d(s.q[0], s.q[1], s.q[2]));
+  s.in.modes = {ContactMode::Object, ContactMode::Object};
+  s.in.surface_velocity_W = {Eigen::Vector3d(0.1, 0, 0), Eigen::Vector3d(0.1, 0, 0)};
+  for (int k = 0; k < 200; ++k) {
+    s.in.time_s = 1e-3 * k;
+    ASSERT_EQ(est.update(s.in).status, EstimatorStatus::Ok);
+  }
+  EXPECT_NEAR(est.output().state.v[0], 0.1, 2e-3);
+  EXPECT_NEAR(est.output().state.v[1], 0.0, 2e-3);
+  s.in.time_s = 0.5;
+  s.in.surface_velocity_W[1].y() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(est.update(s.in).status, EstimatorStatus::InvalidInput);
+}
+
 TEST(StateEstimator, BadInputKeepsTheLastEstimate) {
   StaticScene s = staticScene(0.1, 0.0);
   StateEstimator est(tron1());
@@ -154,6 +174,8 @@ TEST(StateEstimator, ConfigurationIsValidatedAtConstruction) {
   throwsFor([](StateEstimatorConfig& c) { c.attitude_time_constant_s = 0.0; });
   throwsFor([](StateEstimatorConfig& c) { c.rolling_velocity_std_mps = std::nan(""); });
   throwsFor([](StateEstimatorConfig& c) { c.velocity_gate_chi2 = 0.0; });
+  throwsFor([](StateEstimatorConfig& c) { c.gyro_bias_time_constant_s = -1.0; });
+  throwsFor([](StateEstimatorConfig& c) { c.initial_accelerometer_bias_std_mps2 = std::nan(""); });
   throwsFor([](StateEstimatorConfig& c) { c.wheel_frames[1] = "no_such_frame"; });
   throwsFor([](StateEstimatorConfig& c) { c.base_frame = "no_such_frame"; });
   // the same wheel twice, or a wheel that is the base

@@ -21,6 +21,11 @@ struct EstimatorInput {
   Eigen::VectorXd joint_q, joint_dq;  ///< encoders, RobotModel::joints() order
   /// Scheduled contact of each wheel ([0] left, [1] right): Swing wheels are not used.
   std::array<ContactMode, 2> modes{ContactMode::Ground, ContactMode::Ground};
+  /// Velocity of the surface under a wheel in Object mode (W), e.g. the object observer's
+  /// estimate: the wheel rolls on it, so its measurement is v_B = surface - J_rest [omega; qdot].
+  /// Not used in the other modes.
+  std::array<Eigen::Vector3d, 2> surface_velocity_W{Eigen::Vector3d::Zero(),
+                                                    Eigen::Vector3d::Zero()};
 };
 
 enum class EstimatorStatus : std::uint8_t {

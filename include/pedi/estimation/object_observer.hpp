@@ -8,7 +8,10 @@
 //   pedi::ObjectObserverInput in;
 //   pedi::objectObserverInput(est, t, wheel, wbc_cmd.force[wheel], in);   // wheel on the object
 //   const pedi::ObjectObserverOutput& o = obs.update(in);
-//   if (o.status == pedi::ObjectObserverStatus::Tracking) use(o.position_m, o.velocity_mps);
+//   if (o.status == pedi::ObjectObserverStatus::Tracking) {
+//     use(o.position_m, o.velocity_mps);
+//     est_in.surface_velocity_W[wheel] = o.velocity_mps * cfg.axis_W;   // next estimator step
+//   }
 //
 // Measurement: the velocity of the wheel's material point at the contact, which moves with the
 // object while the wheel rolls on it: the estimated base velocity plus the leg's, the base

@@ -50,7 +50,8 @@ struct ClosedLoopConfig {
   /// Otherwise the simulated truth of this free body, or, with observe_object, the
   /// ObjectObserver's estimate from the robot's own sensors (needs use_estimator): at each state
   /// tick the wheel whose WBC reference mode is Object, its contact point velocity from the
-  /// estimate, and the WBC's last contact force on it. The observer starts at the truth at
+  /// estimate, and the WBC's last contact force on it; while tracking, its velocity goes back to
+  /// the estimator as that wheel's surface velocity. The observer starts at the truth at
   /// restart().
   std::string object_state_body;
   bool observe_object = false;
