@@ -59,8 +59,10 @@ void ClosedLoopRunner::restart() {
   sim_.trueState(state_.q, state_.v);
   if (estimator_) estimator_->reset(state_.q.head<3>(), state_.v.head<3>());
   updateObjectState();
-  if (object_observer_)
+  if (object_observer_) {
     object_observer_->reset(object_state_.position_m, object_state_.velocity_mps);
+    object_p0_W_ = sim_.bodyState(cfg_.object_state_body).position_W;
+  }
   wall_start_ = Clock::now();
 }
 
@@ -98,7 +100,11 @@ void ClosedLoopRunner::step() {
   if (!cfg_.object_body.empty() && t >= next_object_ - half) {
     const auto t0 = Clock::now();
     Eigen::Vector3d p = sim_.bodyState(cfg_.object_body).position_W;
-    if (cfg_.object_position_noise_std_m > 0.0)
+    if (object_observer_) {
+      // The observed position along the axis; across it, where the object was at restart().
+      const Eigen::Vector3d& axis = cfg_.object_observer.axis_W;
+      p = object_p0_W_ + (object_state_.position_m - axis.dot(object_p0_W_)) * axis;
+    } else if (cfg_.object_position_noise_std_m > 0.0)
       for (int a = 0; a < 3; ++a)
         p[a] += cfg_.object_position_noise_std_m * object_noise_(object_rng_);
     ctrl_.setObjectPose(t, p);
@@ -152,9 +158,13 @@ void ClosedLoopRunner::updateObjectState() {
                      false};
     return;
   }
+  // The wheel on the object, measured only while the other wheel is on the ground: it ties the
+  // base velocity, and so the contact point's, to the ground (both on the object: model alone).
   int wheel = -1;
+  const WbcReference& ref = ctrl_.wbcReference();
   for (int i = 0; i < 2 && wheel < 0; ++i)
-    if (ctrl_.wbcReference().wheels[i].mode == ContactMode::Object) wheel = i;
+    if (ref.wheels[i].mode == ContactMode::Object && ref.wheels[1 - i].mode == ContactMode::Ground)
+      wheel = i;
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   if (wheel >= 0) force = ctrl_.wbc().command().force[wheel];
   objectObserverInput(*estimator_, axis, est_in_.time_s, wheel, force, object_in_);

@@ -2,7 +2,7 @@
 // both wheels on a 4 kg board (scene_scooting.xml), the board's pose streamed at 250 Hz. The
 // bounds were set before the first run: standing on a free board must look like standing on
 // the ground (no fall, the board kept still by the stick schedule), and the NMPC's object state
-// must be the board's measured one.
+// must be the board's measured one, also when the stream carries the object observer's estimate.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -59,6 +59,41 @@ TEST(ObjectClosedLoop, StandsOnAFreeBoardWithTheTrbo1dNmpc) {
     EXPECT_LT(r.ctrl->stats().nmpc_failures, r.ctrl->stats().nmpc_solves / 20);
     EXPECT_LT(r.v.head<3>().norm(), 0.05);
   }
+}
+
+TEST(ObjectClosedLoop, StandsOnTheBoardOnTheObjectObserverInsteadOfTheTruth) {
+  // The same stand, the controller on the state estimate (tron1 sensor noise) and the stream
+  // fed by the object observer (ClosedLoopConfig::observe_object) instead of the board's pose.
+  // With both wheels on the board no wheel ties the base to the ground, so the observer runs on
+  // its model alone (NoContact): the board held by its ground friction.
+  const Eigen::Vector3d axis = Eigen::Vector3d::UnitX();
+  test::ClosedLoopRig r;
+  boardRig(r, axis);
+  r.sim_cfg.noise = sim::SensorNoise::tron1();
+  r.loop_cfg.use_estimator = true;
+  r.loop_cfg.object_state_body = "object";
+  r.loop_cfg.observe_object = true;
+  r.loop_cfg.object_observer.axis_W = axis;
+  r.loop_cfg.object_observer.object_mass_kg = r.params.object_mass_kg;
+  r.start("scene_scooting.xml");
+  const double z0 = r.q[2];
+  const Eigen::Vector3d board0 = r.sim->bodyState("object").position_W;
+  double drop = 0.0, worst_s_err = 0.0;
+  r.run(3.0, [&](double t) {
+    drop = std::max(drop, z0 - r.q[2]);
+    if (t > 0.1 && r.ctrl->stats().nmpc_solves > 0)
+      worst_s_err =
+          std::max(worst_s_err, std::abs(r.ctrl->lastTrbState()[trbo1d::kObjectPos] -
+                                         axis.dot(r.sim->bodyState("object").position_W)));
+  });
+  ASSERT_NE(r.loop->objectObserver(), nullptr);
+  EXPECT_TRUE(r.loop->objectState().observed);
+  EXPECT_EQ(r.loop->objectState().status, ObjectObserverStatus::NoContact);
+  EXPECT_LT(drop, 0.02);
+  EXPECT_LT((r.sim->bodyState("object").position_W - board0).head<2>().norm(), 0.005);
+  EXPECT_LT(worst_s_err, 0.005) << "NMPC object state (observed) vs. the board";
+  EXPECT_EQ(r.ctrl->stats().wbc_failures, 0);
+  EXPECT_LT(r.ctrl->stats().nmpc_failures, r.ctrl->stats().nmpc_solves / 20);
 }
 
 TEST(ObjectClosedLoop, WithoutTheObjectStreamTheNmpcReportsAnInvalidState) {

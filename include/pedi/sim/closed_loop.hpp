@@ -49,10 +49,13 @@ struct ClosedLoopConfig {
   /// The slid object's state along object_observer.axis_W (objectState()). Empty: no object.
   /// Otherwise the simulated truth of this free body, or, with observe_object, the
   /// ObjectObserver's estimate from the robot's own sensors (needs use_estimator): at each state
-  /// tick the wheel whose WBC reference mode is Object, its contact point velocity from the
+  /// tick the wheel whose WBC reference mode is Object while the other's is Ground (with both on
+  /// the object the observer runs on its model alone), its contact point velocity from the
   /// estimate, and the WBC's last contact force on it; while tracking, its velocity goes back to
   /// the estimator as that wheel's surface velocity. The observer starts at the truth at
-  /// restart().
+  /// restart(). With observe_object the object-pose stream above (object_body) sends the
+  /// observed position along the axis instead of the truth (across the axis: the position at
+  /// restart(); no noise added): set object_observer.axis_W to TrbParams::object_axis_W.
   std::string object_state_body;
   bool observe_object = false;
   ObjectObserverConfig object_observer;
@@ -118,6 +121,7 @@ class ClosedLoopRunner {
   std::unique_ptr<ObjectObserver> object_observer_;
   ObjectObserverInput object_in_;
   ObjectAxisState object_state_;
+  Eigen::Vector3d object_p0_W_ = Eigen::Vector3d::Zero();  ///< the object at restart()
   JointCommand joint_cmd_;
   double next_state_ = 0.0, next_wbc_ = 0.0, next_nmpc_ = 0.0, next_object_ = 0.0;
   double activate_at_ = -1.0;  ///< when the pending NMPC plan reaches the WBC (< 0: none)
