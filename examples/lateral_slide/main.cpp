@@ -3,12 +3,16 @@
 // pushes it `--push` m away (slip), holds (stick), pulls it `--pull` m back (slip). Part 2 puts
 // scene_desk.xml's object under the simulated robot's right wheel, stands 1.5 s with the TRBO-1D
 // NMPC (object pose streamed at 250 Hz), plans the same task from the measured state and tracks
-// it.
+// it. The object observer (docs/estimation.md) runs alongside on the state estimator from the
+// robot's sensors; with --observe-object the controllers run on the estimator and the object
+// stream carries the observer's position instead of the truth.
 //
 //   lateral_slide [--out DIR] [--push M] [--pull M] [--quasi-newton] [--plan-only]
+//                 [--observe-object]
 //
-// Prints the plan's solve and peak forces / hip-roll torques, and the simulated object's travel
-// against the commanded distances; writes DIR/lateral_slide_{plan,sim}.csv and .png.
+// Prints the plan's solve and peak forces / hip-roll torques, the simulated object's travel
+// against the commanded distances and the observer's error against the simulated truth; writes
+// DIR/lateral_slide_{plan,sim}.csv and .png.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -17,6 +21,7 @@
 
 #include "common/plot_csv.hpp"
 #include "pedi/control/locomotion_controller.hpp"
+#include "pedi/estimation/wheel_odometry.hpp"
 #include "pedi/model/trb_index.hpp"
 #include "pedi/planner/lateral_slide_planner.hpp"
 #include "pedi/planner/plan_lifting.hpp"
@@ -46,7 +51,7 @@ void printPlan(const char* what, const pedi::LateralSlidePlan& plan) {
 int main(int argc, char** argv) {
   std::string out_dir = "out/lateral_slide";
   double push = 0.10, pull = 0.10;
-  bool quasi_newton = false, plan_only = false;
+  bool quasi_newton = false, plan_only = false, observe_object = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc)
@@ -59,9 +64,12 @@ int main(int argc, char** argv) {
       quasi_newton = true;
     else if (a == "--plan-only")
       plan_only = true;
+    else if (a == "--observe-object")
+      observe_object = true;
     else {
       std::fprintf(stderr,
-                   "usage: %s [--out DIR] [--push M] [--pull M] [--quasi-newton] [--plan-only]\n",
+                   "usage: %s [--out DIR] [--push M] [--pull M] [--quasi-newton] [--plan-only] "
+                   "[--observe-object]\n",
                    argv[0]);
       return 2;
     }
@@ -111,7 +119,15 @@ int main(int argc, char** argv) {
   cfg.initial_wheel_modes = {pedi::ContactMode::Ground, pedi::ContactMode::Object};
   pedi::sim::ClosedLoopConfig loop_cfg;
   loop_cfg.object_body = "object";
-  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_desk.xml"), robot);
+  loop_cfg.object_state_body = "object";
+  loop_cfg.object_observer.axis_W = params.object_axis_W;
+  loop_cfg.object_observer.object_mass_kg = params.object_mass_kg;
+  loop_cfg.object_observer.friction_object_ground = 0.3;  // scene_desk.xml's object/ground pair
+  loop_cfg.run_object_observer = true;
+  loop_cfg.use_estimator = loop_cfg.observe_object = observe_object;
+  pedi::sim::MujocoSimConfig sim_cfg;
+  sim_cfg.noise = pedi::sim::SensorNoise::tron1();  // what the estimator and observer read
+  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_desk.xml"), robot, sim_cfg);
   Eigen::VectorXd q0 =
       pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m);
   sim.reset(q0);
@@ -124,7 +140,13 @@ int main(int argc, char** argv) {
   pedi::sim::ClosedLoopRunner loop(sim, ctrl, loop_cfg);
   const int abad[2] = {robot.jointId("abad_L_Joint"), robot.jointId("abad_R_Joint")};
   pedi::sim::CsvLog log(out_dir + "/lateral_slide_sim.csv",
-                        {"t", "y_o", "y_o_planned", "y_w_r", "base_z", "tau_a_l", "tau_a_r"});
+                        {"t", "y_o", "y_o_planned", "y_w_r", "base_z", "tau_a_l", "tau_a_r", "v_o",
+                         "y_o_observed", "v_o_observed", "observer_status", "v_contact_r"});
+  const pedi::ObjectObserver& observer = *loop.objectObserver();
+  // What the observer measures, from the true state: the right wheel's contact point velocity.
+  pedi::WheelOdometry odometry(robot, cfg.wbc.wheel_frames, cfg.wbc.wheel_radius_m);
+  double se_p = 0.0, se_v = 0.0, max_p = 0.0, max_v = 0.0, lost_s = 0.0, se_creep = 0.0;
+  long n_err = 0;
   Eigen::VectorXd q(robot.nq()), v(robot.nv());
   const double t_plan = 1.5, away = pr.awayDirection();
   pedi::LateralSlidePlan sim_plan;
@@ -134,7 +156,19 @@ int main(int argc, char** argv) {
   loop.run(t_plan + pr.duration() + 1.0, [&] {
     const double t = sim.time();
     sim.trueState(q, v);
-    const double y_o = sim.bodyState("object").position_W.y();
+    const pedi::sim::BodyState object = sim.bodyState("object");
+    const double y_o = object.position_W.y();
+    const pedi::ObjectObserverOutput& o = observer.output();
+    const double e_p = o.position_m - y_o, e_v = o.velocity_mps - object.velocity_W.y();
+    se_p += e_p * e_p;
+    se_v += e_v * e_v;
+    max_p = std::max(max_p, std::abs(e_p));
+    max_v = std::max(max_v, std::abs(e_v));
+    odometry.compute(q, v);
+    const double v_contact = (v.head<3>() - odometry.baseVelocity(1)).y();
+    se_creep += std::pow(v_contact - object.velocity_W.y(), 2);
+    ++n_err;
+    if (o.status == pedi::ObjectObserverStatus::LostTrack) lost_s += sim.physicsDt();
     if (!sim_plan.ok() && sim_plan.iterations == 0 && t >= t_plan) {
       pedi::NmpcTrajectory traj;
       pedi::LateralSlideProblem p = pr;
@@ -160,13 +194,15 @@ int main(int argc, char** argv) {
     }
     const pedi::WbcCommand& c = loop.lastWbcCommand();
     log.row({t, y_o, t >= t_plan ? planned : y_o, sim.sitePosition("wheel_R_centre").y(), q[2],
-             c.tau.size() ? c.tau[abad[0]] : 0.0, c.tau.size() ? c.tau[abad[1]] : 0.0});
+             c.tau.size() ? c.tau[abad[0]] : 0.0, c.tau.size() ? c.tau[abad[1]] : 0.0,
+             object.velocity_W.y(), o.position_m, o.velocity_mps, static_cast<double>(o.status),
+             v_contact});
     if (t >= next_report && (next_report += 1.0) > 0.0)
       std::printf("  t = %4.1f s  object y %+.3f m  base z %.3f m\n", t, y_o, q[2]);
   });
   log.flush();
   pedi::examples::plotCsv(log.path(), out_dir + "/lateral_slide_sim.png",
-                          "y_o,y_o_planned,y_w_r,tau_a_l,tau_a_r,base_z");
+                          "y_o,y_o_planned,y_o_observed,y_w_r,tau_a_l,tau_a_r,base_z");
   const double back = away * (sim.bodyState("object").position_W.y() - y0);
   const auto& st = ctrl.stats();
   std::printf("NMPC %ld solves (%ld failed), WBC %ld ticks (%ld failed)\n", st.nmpc_solves,
@@ -175,6 +211,16 @@ int main(int argc, char** argv) {
       "object pushed %.3f m away (commanded %.3f m), ends %+.3f m from its start "
       "(commanded %+.3f m); lowest base height %.3f m\n",
       pushed, push, back, push - pull, min_z);
+  std::printf(
+      "object observer (%s): position error RMS %.4f m, max %.4f m; velocity error RMS %.4f m/s, "
+      "max %.4f m/s; %.3f s in LostTrack (%ld losses), status at the end %s\n",
+      observe_object ? "feeding the controllers" : "alongside, truth-fed run",
+      std::sqrt(se_p / std::max(1L, n_err)), max_p, std::sqrt(se_v / std::max(1L, n_err)), max_v,
+      lost_s, observer.output().lost_track_events, pedi::toString(observer.output().status));
+  std::printf(
+      "  what it measures, from the true state: the right wheel's contact point moves %.4f m/s "
+      "RMS from the object\n",
+      std::sqrt(se_creep / std::max(1L, n_err)));
   const bool ok = sim_plan.ok() && std::abs(pushed - push) <= 0.25 * push &&
                   std::abs(back - (push - pull)) <= 0.25 * std::max(push, pull) && min_z > 0.6;
   std::printf("result: %s\n", ok ? "SUCCESS (within 25 % of the commanded distances)" : "FAILED");

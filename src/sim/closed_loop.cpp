@@ -27,15 +27,17 @@ ClosedLoopRunner::ClosedLoopRunner(MujocoSim& sim, LocomotionController& control
   state_.q = Eigen::VectorXd::Zero(7 + nj);
   state_.v = Eigen::VectorXd::Zero(6 + nj);
   joint_cmd_ = JointCommand::zero(nj);
-  if (cfg_.use_estimator) {
+  if (cfg_.observe_object && !cfg_.use_estimator)
+    throw std::invalid_argument("ClosedLoopRunner: observe_object needs use_estimator");
+  const bool observer = cfg_.observe_object || cfg_.run_object_observer;
+  if (cfg_.use_estimator || observer) {
     estimator_ = std::make_unique<StateEstimator>(ctrl_.robot(), cfg_.estimator);
     est_in_.joint_q = Eigen::VectorXd::Zero(nj);
     est_in_.joint_dq = Eigen::VectorXd::Zero(nj);
   }
-  if (cfg_.observe_object) {
-    if (!cfg_.use_estimator || cfg_.object_state_body.empty())
-      throw std::invalid_argument(
-          "ClosedLoopRunner: observe_object needs use_estimator and object_state_body");
+  if (observer) {
+    if (cfg_.object_state_body.empty())
+      throw std::invalid_argument("ClosedLoopRunner: an object observer needs object_state_body");
     object_observer_ = std::make_unique<ObjectObserver>(cfg_.object_observer);
   }
   if (!cfg_.object_state_body.empty()) {
@@ -79,20 +81,21 @@ void ClosedLoopRunner::step() {
       for (int i = 0; i < 2; ++i) {
         est_in_.modes[i] = ctrl_.wbcReference().wheels[i].mode;
         // A wheel on the observed object rolls on a surface moving at the observer's estimate.
-        const bool on_observed = object_observer_ && est_in_.modes[i] == ContactMode::Object &&
-                                 object_state_.status == ObjectObserverStatus::Tracking;
+        const bool on_observed =
+            object_observer_ && est_in_.modes[i] == ContactMode::Object &&
+            object_observer_->output().status == ObjectObserverStatus::Tracking;
         est_in_.surface_velocity_W[i] =
-            on_observed ? Eigen::Vector3d(object_state_.velocity_mps * cfg_.object_observer.axis_W)
+            on_observed ? Eigen::Vector3d(object_observer_->output().velocity_mps *
+                                          cfg_.object_observer.axis_W)
                         : Eigen::Vector3d::Zero();
       }
       const EstimatorOutput& out = estimator_->update(est_in_);
-      if (out.status == EstimatorStatus::Ok) {
+      if (cfg_.use_estimator && out.status == EstimatorStatus::Ok) {
         state_.q = out.state.q;
         state_.v = out.state.v;
       }
-    } else {
-      sim_.trueState(state_.q, state_.v);
     }
+    if (!cfg_.use_estimator) sim_.trueState(state_.q, state_.v);
     updateObjectState();
     timing_.state_s += since(t0);
     next_state_ = t_start_ + static_cast<double>(++state_ticks_) / cfg_.state_rate_hz;
@@ -100,7 +103,7 @@ void ClosedLoopRunner::step() {
   if (!cfg_.object_body.empty() && t >= next_object_ - half) {
     const auto t0 = Clock::now();
     Eigen::Vector3d p = sim_.bodyState(cfg_.object_body).position_W;
-    if (object_observer_) {
+    if (cfg_.observe_object) {
       // The observed position along the axis; across it, where the object was at restart().
       const Eigen::Vector3d& axis = cfg_.object_observer.axis_W;
       p = object_p0_W_ + (object_state_.position_m - axis.dot(object_p0_W_)) * axis;
@@ -153,9 +156,7 @@ void ClosedLoopRunner::updateObjectState() {
   if (cfg_.object_state_body.empty()) return;
   const Eigen::Vector3d& axis = cfg_.object_observer.axis_W;
   if (!object_observer_ || !estimator_->output().steps) {
-    const BodyState b = sim_.bodyState(cfg_.object_state_body);
-    object_state_ = {axis.dot(b.position_W), axis.dot(b.velocity_W), ObjectObserverStatus::Tracking,
-                     false};
+    objectStateFromTruth();
     return;
   }
   // The wheel on the object, measured only while the other wheel is on the ground: it ties the
@@ -169,7 +170,17 @@ void ClosedLoopRunner::updateObjectState() {
   if (wheel >= 0) force = ctrl_.wbc().command().force[wheel];
   objectObserverInput(*estimator_, axis, est_in_.time_s, wheel, force, object_in_);
   const ObjectObserverOutput& o = object_observer_->update(object_in_);
-  object_state_ = {o.position_m, o.velocity_mps, o.status, true};
+  if (cfg_.observe_object)
+    object_state_ = {o.position_m, o.velocity_mps, o.status, true};
+  else
+    objectStateFromTruth();
+}
+
+void ClosedLoopRunner::objectStateFromTruth() {
+  const Eigen::Vector3d& axis = cfg_.object_observer.axis_W;
+  const BodyState b = sim_.bodyState(cfg_.object_state_body);
+  object_state_ = {axis.dot(b.position_W), axis.dot(b.velocity_W), ObjectObserverStatus::Tracking,
+                   false};
 }
 
 void ClosedLoopRunner::run(double seconds, const std::function<void()>& each_step) {

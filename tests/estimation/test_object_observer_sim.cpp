@@ -165,6 +165,17 @@ TEST(ObjectObserverSim, RunnerReportsTheTruthOrNeedsTheEstimatorToObserve) {
   EXPECT_FALSE(o.observed);
   EXPECT_NEAR(o.position_m, r.sim->bodyState("object").position_W.x(), 1e-6);  // one tick old
   EXPECT_EQ(r.loop->objectObserver(), nullptr);
+  // Alongside: the observer runs on its own estimator, the controllers and objectState() on
+  // the truth.
+  r.loop_cfg.run_object_observer = true;
+  r.start("scene_scooting.xml");
+  r.run(0.1, [](double) {});
+  ASSERT_NE(r.loop->objectObserver(), nullptr);
+  ASSERT_NE(r.loop->estimator(), nullptr);
+  EXPECT_GT(r.loop->estimator()->output().steps, 0);
+  EXPECT_FALSE(r.loop->objectState().observed);
+  EXPECT_NEAR(r.loop->objectState().position_m, r.sim->bodyState("object").position_W.x(), 1e-6);
+  r.loop_cfg.run_object_observer = false;
   r.loop_cfg.observe_object = true;  // without use_estimator
   EXPECT_THROW(r.start("scene_scooting.xml"), std::invalid_argument);
   r.loop_cfg.use_estimator = true;

@@ -3,7 +3,11 @@
 // push-and-pull plan, lifted to the TRBO-1D NMPC's trajectory, tracked by the locomotion
 // controller with the object's pose streamed at 250 Hz. The bounds were set before the first
 // run: the object must travel the commanded distance away and back to within 2 cm (a quarter of
-// it), the robot must stay up, and the WBC must not fail.
+// it), the robot must stay up, and the WBC must not fail. The object observer runs alongside
+// (ClosedLoopConfig::run_object_observer, the estimator on Tron1's sensor noise) without feeding
+// the controllers; its bounds are loose (docs/lateral_sliding.md: it overestimates the slide):
+// never LostTrack, velocity error below 0.05 m/s RMS, position error below the commanded
+// distance.
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
@@ -34,6 +38,11 @@ void slideRig(test::ClosedLoopRig& r, const Eigen::Vector3d& object_W) {
   r.cfg.nmpc.limits.object_top_height = 2.0 * kObjectHalfHeight;
   r.cfg.initial_wheel_modes = {ContactMode::Ground, ContactMode::Object};
   r.loop_cfg.object_body = "object";
+  r.loop_cfg.object_state_body = "object";
+  r.loop_cfg.run_object_observer = true;
+  r.loop_cfg.object_observer.axis_W = r.params.object_axis_W;
+  r.loop_cfg.object_observer.object_mass_kg = r.params.object_mass_kg;
+  r.sim_cfg.noise = sim::SensorNoise::tron1();
   r.stand_height_m = 2.0 * kObjectHalfHeight;
   r.place_objects = [object_W](sim::MujocoSim& s) { s.setBodyPosition("object", object_W); };
 }
@@ -66,9 +75,16 @@ TEST(LateralSlideClosedLoop, PushesTheObjectAwayAndPullsItBack) {
 
   const double y0 = r.sim->bodyState("object").position_W.y();
   const double away = pr.awayDirection();
-  double pushed = 0.0, drop = 0.0, worst_tilt = 0.0;
+  double pushed = 0.0, drop = 0.0, worst_tilt = 0.0, se_v = 0.0, max_p = 0.0;
+  long samples = 0, lost = 0;
   r.run(pr.duration() + 1.0, [&](double) {
-    pushed = std::max(pushed, away * (r.sim->bodyState("object").position_W.y() - y0));
+    const sim::BodyState b = r.sim->bodyState("object");
+    pushed = std::max(pushed, away * (b.position_W.y() - y0));
+    const ObjectObserverOutput& o = r.loop->objectObserver()->output();
+    se_v += std::pow(o.velocity_mps - b.velocity_W.y(), 2);
+    max_p = std::max(max_p, std::abs(o.position_m - b.position_W.y()));
+    lost += o.status == ObjectObserverStatus::LostTrack;
+    ++samples;
     drop = std::max(drop, z_settled - r.q[2]);
     worst_tilt = std::max(worst_tilt, tilt(r.q));
   });
@@ -81,6 +97,14 @@ TEST(LateralSlideClosedLoop, PushesTheObjectAwayAndPullsItBack) {
   EXPECT_LT(worst_tilt, 0.3);
   EXPECT_EQ(r.ctrl->stats().wbc_failures, 0);
   EXPECT_LT(r.ctrl->stats().nmpc_failures, r.ctrl->stats().nmpc_solves / 20);
+
+  const double rms_v = std::sqrt(se_v / samples);
+  RecordProperty("observer_rms_velocity_error_mps", std::to_string(rms_v));
+  RecordProperty("observer_max_position_error_m", std::to_string(max_p));
+  EXPECT_FALSE(r.loop->objectState().observed) << "alongside: the controllers stay on the truth";
+  EXPECT_EQ(lost, 0);
+  EXPECT_LT(rms_v, 0.05);
+  EXPECT_LT(max_p, kDistance);
 }
 
 }  // namespace

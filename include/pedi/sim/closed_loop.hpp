@@ -58,6 +58,11 @@ struct ClosedLoopConfig {
   /// restart(); no noise added): set object_observer.axis_W to TrbParams::object_axis_W.
   std::string object_state_body;
   bool observe_object = false;
+  /// The ObjectObserver runs as with observe_object, on the estimator (its own one when
+  /// use_estimator is off), and objectObserver() reports it, but nothing is fed from it: the
+  /// controllers, objectState() and the stream stay on the truth (to measure the observer in a
+  /// truth-fed run). Needs object_state_body; observe_object implies it.
+  bool run_object_observer = false;
   ObjectObserverConfig object_observer;
 };
 
@@ -96,9 +101,9 @@ class ClosedLoopRunner {
   double time() const { return sim_.time(); }
   /// The latest 1 kHz state sample the controllers use (rbd convention).
   const WbcState& state() const { return state_; }
-  /// The estimator (use_estimator), else nullptr.
+  /// The estimator (use_estimator or an object observer), else nullptr.
   const StateEstimator* estimator() const { return estimator_.get(); }
-  /// The object observer (observe_object), else nullptr.
+  /// The object observer (observe_object or run_object_observer), else nullptr.
   const ObjectObserver* objectObserver() const { return object_observer_.get(); }
   /// The object along its axis at the last state tick (config object_state_body); zero when
   /// none is configured.
@@ -111,6 +116,7 @@ class ClosedLoopRunner {
 
  private:
   void updateObjectState();
+  void objectStateFromTruth();
 
   MujocoSim& sim_;
   LocomotionController& ctrl_;
