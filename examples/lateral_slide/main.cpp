@@ -19,6 +19,7 @@
 #include <cstdlib>
 #include <string>
 
+#include "common/object_observer_errors.hpp"
 #include "common/plot_csv.hpp"
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/estimation/wheel_odometry.hpp"
@@ -145,8 +146,8 @@ int main(int argc, char** argv) {
   const pedi::ObjectObserver& observer = *loop.objectObserver();
   // What the observer measures, from the true state: the right wheel's contact point velocity.
   pedi::WheelOdometry odometry(robot, cfg.wbc.wheel_frames, cfg.wbc.wheel_radius_m);
-  double se_p = 0.0, se_v = 0.0, max_p = 0.0, max_v = 0.0, lost_s = 0.0, se_creep = 0.0;
-  long n_err = 0;
+  pedi::examples::ObjectObserverErrors errors;
+  double se_creep = 0.0;
   Eigen::VectorXd q(robot.nq()), v(robot.nv());
   const double t_plan = 1.5, away = pr.awayDirection();
   pedi::LateralSlidePlan sim_plan;
@@ -159,16 +160,10 @@ int main(int argc, char** argv) {
     const pedi::sim::BodyState object = sim.bodyState("object");
     const double y_o = object.position_W.y();
     const pedi::ObjectObserverOutput& o = observer.output();
-    const double e_p = o.position_m - y_o, e_v = o.velocity_mps - object.velocity_W.y();
-    se_p += e_p * e_p;
-    se_v += e_v * e_v;
-    max_p = std::max(max_p, std::abs(e_p));
-    max_v = std::max(max_v, std::abs(e_v));
+    errors.add(o, y_o, object.velocity_W.y(), sim.physicsDt());
     odometry.compute(q, v);
     const double v_contact = (v.head<3>() - odometry.baseVelocity(1)).y();
     se_creep += std::pow(v_contact - object.velocity_W.y(), 2);
-    ++n_err;
-    if (o.status == pedi::ObjectObserverStatus::LostTrack) lost_s += sim.physicsDt();
     if (!sim_plan.ok() && sim_plan.iterations == 0 && t >= t_plan) {
       pedi::NmpcTrajectory traj;
       pedi::LateralSlideProblem p = pr;
@@ -211,16 +206,12 @@ int main(int argc, char** argv) {
       "object pushed %.3f m away (commanded %.3f m), ends %+.3f m from its start "
       "(commanded %+.3f m); lowest base height %.3f m\n",
       pushed, push, back, push - pull, min_z);
-  std::printf(
-      "object observer (%s): position error RMS %.4f m, max %.4f m; velocity error RMS %.4f m/s, "
-      "max %.4f m/s; %.3f s in LostTrack (%ld losses), status at the end %s\n",
-      observe_object ? "feeding the controllers" : "alongside, truth-fed run",
-      std::sqrt(se_p / std::max(1L, n_err)), max_p, std::sqrt(se_v / std::max(1L, n_err)), max_v,
-      lost_s, observer.output().lost_track_events, pedi::toString(observer.output().status));
+  errors.print(observe_object ? "feeding the controllers" : "alongside, truth-fed run",
+               observer.output());
   std::printf(
       "  what it measures, from the true state: the right wheel's contact point moves %.4f m/s "
       "RMS from the object\n",
-      std::sqrt(se_creep / std::max(1L, n_err)));
+      std::sqrt(se_creep / std::max(1L, errors.samples)));
   const bool ok = sim_plan.ok() && std::abs(pushed - push) <= 0.25 * push &&
                   std::abs(back - (push - pull)) <= 0.25 * std::max(push, pull) && min_z > 0.6;
   std::printf("result: %s\n", ok ? "SUCCESS (within 25 % of the commanded distances)" : "FAILED");

@@ -2,13 +2,16 @@
 // scene_desk.xml (paper Sec. VI-B, Fig. 3). The robot stands beside the desk, whose top blocks
 // its torso; its right wheel steps sideways onto the object, the lateral-slide planner plans the
 // pull from the measured state, the TRBO-1D NMPC tracks it with the object's pose streamed at
-// 250 Hz, and the wheel steps back off the object onto the ground.
+// 250 Hz, and the wheel steps back off the object onto the ground. The object observer runs
+// alongside; with --observe-object the controllers run on the estimator and the object stream
+// carries the observer's position (docs/estimation.md).
 //
-//   under_desk_retrieval [--out DIR] [--step M] [--pull M] [--no-film]
+//   under_desk_retrieval [--out DIR] [--step M] [--pull M] [--no-film] [--observe-object]
 //
-// Prints progress, the outcome, the retrieved distance and the hip-roll (abad) torques of both
-// legs per phase; writes DIR/under_desk_retrieval.csv, .png (object and wheel positions, both
-// hip-roll torques, as Fig. 3c) and DIR/under_desk_filmstrip.png (front view).
+// Prints progress, the outcome, the retrieved distance, the hip-roll (abad) torques of both
+// legs per phase and the observer's error against the simulated object; writes
+// DIR/under_desk_retrieval.csv, .png (object and wheel positions, both hip-roll torques, as Fig.
+// 3c) and DIR/under_desk_filmstrip.png (front view).
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -16,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "common/object_observer_errors.hpp"
 #include "common/plot_csv.hpp"
 #include "pedi/control/locomotion_controller.hpp"
 #include "pedi/model/trb_index.hpp"
@@ -49,7 +53,7 @@ struct PeakTorque {
 int main(int argc, char** argv) {
   std::string out_dir = "out/under_desk_retrieval";
   double step = 0.15, pull = 0.15;  // [m]: the right wheel's step out, the pull towards the robot
-  bool film = true;
+  bool film = true, observe_object = false;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--out" && i + 1 < argc)
@@ -60,8 +64,12 @@ int main(int argc, char** argv) {
       pull = std::atof(argv[++i]);
     else if (a == "--no-film")
       film = false;
+    else if (a == "--observe-object")
+      observe_object = true;
     else {
-      std::fprintf(stderr, "usage: %s [--out DIR] [--step M] [--pull M] [--no-film]\n", argv[0]);
+      std::fprintf(stderr,
+                   "usage: %s [--out DIR] [--step M] [--pull M] [--no-film] [--observe-object]\n",
+                   argv[0]);
       return 2;
     }
   }
@@ -80,10 +88,20 @@ int main(int argc, char** argv) {
   cfg.nmpc.limits.object_top_height = 2.0 * kObjectHalfHeight;
   pedi::sim::ClosedLoopConfig loop_cfg;
   loop_cfg.object_body = "object";
+  // The object observer alongside, or with --observe-object feeding the controllers (on the
+  // estimator) and the object stream (docs/estimation.md).
+  loop_cfg.object_state_body = "object";
+  loop_cfg.object_observer.axis_W = params.object_axis_W;
+  loop_cfg.object_observer.object_mass_kg = params.object_mass_kg;
+  loop_cfg.object_observer.friction_object_ground = 0.3;  // scene_desk.xml's object/ground pair
+  loop_cfg.run_object_observer = true;
+  loop_cfg.use_estimator = loop_cfg.observe_object = observe_object;
+  pedi::sim::MujocoSimConfig sim_cfg;
+  sim_cfg.noise = pedi::sim::SensorNoise::tron1();  // what the estimator and observer read
 
   // Beside the desk, between its legs, heading +x: the right side faces the desk. After the step
   // the torso moves half the step towards the desk and must stay clear of its edge.
-  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_desk.xml"), robot);
+  pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_desk.xml"), robot, sim_cfg);
   Eigen::VectorXd q0 =
       pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m);
   q0[0] = 1.1;
@@ -116,9 +134,11 @@ int main(int argc, char** argv) {
   const std::vector<double> frame_t = {2.0, 2.65, 4.0, 5.8, 6.8, 8.15, 10.5};
   std::vector<pedi::sim::RgbImage> frames;
 
-  pedi::sim::CsvLog log(
-      out_dir + "/under_desk_retrieval.csv",
-      {"t", "y_o", "y_w_r", "y_w_l", "base_z", "tau_a_l", "tau_a_r", "stepping", "sliding"});
+  pedi::sim::CsvLog log(out_dir + "/under_desk_retrieval.csv",
+                        {"t", "y_o", "y_w_r", "y_w_l", "base_z", "tau_a_l", "tau_a_r", "stepping",
+                         "sliding", "v_o", "y_o_observed", "v_o_observed", "observer_status"});
+  const pedi::ObjectObserver& observer = *loop.objectObserver();
+  pedi::examples::ObjectObserverErrors errors;
   Eigen::VectorXd q(robot.nq()), v(robot.nv());
   pedi::LocomotionCommand cmd;
   cmd.step.wheel = 1;
@@ -146,6 +166,9 @@ int main(int argc, char** argv) {
   loop.run(kEnd, [&] {
     const double t = sim.time();
     sim.trueState(q, v);
+    const pedi::sim::BodyState object = sim.bodyState("object");
+    const pedi::ObjectObserverOutput& o = observer.output();
+    errors.add(o, object.position_W.y(), object.velocity_W.y(), sim.physicsDt());
     min_base_z = std::min(min_base_z, q[2]);
     if (q[2] < 0.5 && !fell) {
       fell = true;
@@ -201,9 +224,10 @@ int main(int argc, char** argv) {
     const double tl = c.tau.size() ? c.tau[abad[0]] : 0.0, tr = c.tau.size() ? c.tau[abad[1]] : 0.0;
     const int ph = phase(t);
     (ph == 0 ? stand : ph == 1 ? stepping : sliding).add(tl, tr);
-    log.row({t, sim.bodyState("object").position_W.y(), sim.sitePosition("wheel_R_centre").y(),
+    log.row({t, object.position_W.y(), sim.sitePosition("wheel_R_centre").y(),
              sim.sitePosition("wheel_L_centre").y(), q[2], tl, tr, ph == 1 ? 1.0 : 0.0,
-             ph == 2 ? 1.0 : 0.0});
+             ph == 2 ? 1.0 : 0.0, object.velocity_W.y(), o.position_m, o.velocity_mps,
+             static_cast<double>(o.status)});
     if (t >= next_report) {
       next_report += 1.0;
       std::printf(
@@ -244,13 +268,15 @@ int main(int argc, char** argv) {
   std::printf("  sliding (pull)                   %6.1f  %6.1f\n", sliding.left, sliding.right);
   std::printf("  sliding, planned (frontal model) %6.1f  %6.1f\n", plan_peak[0], plan_peak[1]);
   pedi::examples::plotCsv(log.path(), out_dir + "/under_desk_retrieval.png",
-                          "y_o,y_w_r,tau_a_l,tau_a_r,base_z");
+                          "y_o,y_o_observed,y_w_r,tau_a_l,tau_a_r,base_z");
   if (film) {
     const std::string png = out_dir + "/under_desk_filmstrip.png";
     if (pedi::sim::writeFilmstrip(png, frames)) std::printf("filmstrip: %s\n", png.c_str());
   } else {
     std::printf("filmstrip skipped%s\n", renderer.available() ? "" : " (no off-screen rendering)");
   }
+  errors.print(observe_object ? "feeding the controllers" : "alongside, truth-fed run",
+               observer.output());
   std::printf("result: %s\n", ok ? "SUCCESS, the object was retrieved" : "FAILED");
   return ok ? 0 : 1;
 }
