@@ -1,13 +1,30 @@
 #pragma once
-// Shared by the pedipulation examples: the object observer's error against the simulated
-// object along the slide axis, accumulated over a run and printed next to the task's result.
+// Shared by the pedipulation examples on scene_desk.xml: the object observer in the loop, and
+// its error against the simulated object along the slide axis, accumulated over a run and
+// printed next to the task's result.
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 
 #include "pedi/estimation/object_observer.hpp"
+#include "pedi/model/trb_params.hpp"
+#include "pedi/sim/closed_loop.hpp"
 
 namespace pedi::examples {
+
+/// The observer on scene_desk.xml's "object" along params.object_axis_W: alongside a truth-fed
+/// run, or with `feed` the controllers on the estimator and the object stream on the observer.
+/// The sensors get Tron1's noise (what the estimator and the observer read).
+inline void observeDeskObject(const TrbParams& params, bool feed, sim::ClosedLoopConfig& loop_cfg,
+                              sim::MujocoSimConfig& sim_cfg) {
+  loop_cfg.object_state_body = "object";
+  loop_cfg.object_observer.axis_W = params.object_axis_W;
+  loop_cfg.object_observer.object_mass_kg = params.object_mass_kg;
+  loop_cfg.object_observer.friction_object_ground = 0.3;  // the object/ground pair
+  loop_cfg.run_object_observer = true;
+  loop_cfg.use_estimator = loop_cfg.observe_object = feed;
+  sim_cfg.noise = sim::SensorNoise::tron1();
+}
 
 struct ObjectObserverErrors {
   double sum_sq_position = 0.0, sum_sq_velocity = 0.0;

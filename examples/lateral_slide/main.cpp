@@ -120,14 +120,8 @@ int main(int argc, char** argv) {
   cfg.initial_wheel_modes = {pedi::ContactMode::Ground, pedi::ContactMode::Object};
   pedi::sim::ClosedLoopConfig loop_cfg;
   loop_cfg.object_body = "object";
-  loop_cfg.object_state_body = "object";
-  loop_cfg.object_observer.axis_W = params.object_axis_W;
-  loop_cfg.object_observer.object_mass_kg = params.object_mass_kg;
-  loop_cfg.object_observer.friction_object_ground = 0.3;  // scene_desk.xml's object/ground pair
-  loop_cfg.run_object_observer = true;
-  loop_cfg.use_estimator = loop_cfg.observe_object = observe_object;
   pedi::sim::MujocoSimConfig sim_cfg;
-  sim_cfg.noise = pedi::sim::SensorNoise::tron1();  // what the estimator and observer read
+  pedi::examples::observeDeskObject(params, observe_object, loop_cfg, sim_cfg);
   pedi::sim::MujocoSim sim(pedi::sim::sceneFile("scene_desk.xml"), robot, sim_cfg);
   Eigen::VectorXd q0 =
       pedi::sim::standingConfiguration(robot, cfg.wbc.wheel_frames[0], cfg.wbc.wheel_radius_m);

@@ -88,16 +88,8 @@ int main(int argc, char** argv) {
   cfg.nmpc.limits.object_top_height = 2.0 * kObjectHalfHeight;
   pedi::sim::ClosedLoopConfig loop_cfg;
   loop_cfg.object_body = "object";
-  // The object observer alongside, or with --observe-object feeding the controllers (on the
-  // estimator) and the object stream (docs/estimation.md).
-  loop_cfg.object_state_body = "object";
-  loop_cfg.object_observer.axis_W = params.object_axis_W;
-  loop_cfg.object_observer.object_mass_kg = params.object_mass_kg;
-  loop_cfg.object_observer.friction_object_ground = 0.3;  // scene_desk.xml's object/ground pair
-  loop_cfg.run_object_observer = true;
-  loop_cfg.use_estimator = loop_cfg.observe_object = observe_object;
   pedi::sim::MujocoSimConfig sim_cfg;
-  sim_cfg.noise = pedi::sim::SensorNoise::tron1();  // what the estimator and observer read
+  pedi::examples::observeDeskObject(params, observe_object, loop_cfg, sim_cfg);
 
   // Beside the desk, between its legs, heading +x: the right side faces the desk. After the step
   // the torso moves half the step towards the desk and must stay clear of its edge.
