@@ -3,6 +3,8 @@
 // Jacobian and, by default, its exact Lagrangian Hessian, and maps Ipopt's outcome and the
 // plan's own violation check to a PlannerStatus. Internal to the library (Ipopt stays behind it).
 #include <Eigen/Core>
+#include <chrono>
+#include <exception>
 #include <string>
 
 #include "pedi/planner/collocation_nlp.hpp"
@@ -33,5 +35,33 @@ CollocationSolve solveWithIpopt(const CollocationNlp& nlp, const Eigen::VectorXd
 /// max_violation and, when Ipopt returned a point, t, x, u, cost and the multipliers.
 void solvePlan(const CollocationNlp& nlp, const PlanarPlan* warm, const PlannerOptions& options,
                PlanarPlan& plan);
+
+/// The planners' entry, in one order: `validate()` (a non-empty reason -> InvalidInput), then
+/// the no-solve `infeasibility()` check (-> Infeasible), then `solve()`, whose exceptions become
+/// SolverError; plan.solve_time_s is the wall time from the start, set when a solve was tried.
+template <class Validate, class Infeasibility, class Solve>
+void runPlanner(PlanarPlan& plan, Validate&& validate, Infeasibility&& infeasibility,
+                Solve&& solve) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const std::string why = validate();
+  if (!why.empty()) {
+    plan.status = PlannerStatus::InvalidInput;
+    plan.message = "invalid input: " + why;
+    return;
+  }
+  const std::string infeasible = infeasibility();
+  if (!infeasible.empty()) {
+    plan.status = PlannerStatus::Infeasible;
+    plan.message = infeasible;
+    return;
+  }
+  try {
+    solve();
+  } catch (const std::exception& e) {
+    plan.status = PlannerStatus::SolverError;
+    plan.message = std::string("exception: ") + e.what();
+  }
+  plan.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
 
 }  // namespace pedi::detail

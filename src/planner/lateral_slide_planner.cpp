@@ -2,7 +2,6 @@
 #include "pedi/planner/lateral_slide_planner.hpp"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -101,42 +100,27 @@ std::string LateralSlidePlanner::infeasibility(const LateralSlideProblem& pr) {
 
 LateralSlidePlan LateralSlidePlanner::plan(const LateralSlideProblem& problem,
                                            const LateralSlidePlan* warm_start) const {
-  const auto t0 = std::chrono::steady_clock::now();
   LateralSlidePlan plan;
   plan.object_wheel = problem.object_wheel;
-  const std::string why = validate(problem);
-  if (!why.empty()) {
-    plan.status = PlannerStatus::InvalidInput;
-    plan.message = "invalid input: " + why;
-    return plan;
-  }
-  const std::string infeasible = infeasibility(problem);
-  if (!infeasible.empty()) {
-    plan.status = PlannerStatus::Infeasible;
-    plan.message = infeasible;
-    return plan;
-  }
-  try {
-    const LateralSlideTranscription tr(problem);
-    detail::solvePlan(tr, warm_start, options_, plan);
-    if (plan.x.cols() == tr.N() + 1) {
-      plan.slip = tr.slip();
-      plan.slip_direction = tr.slipDirection();
-      plan.displacement_m = plan.x(fr::kObjectY, tr.N()) - plan.x(fr::kObjectY, 0);
-      plan.hip_roll_torque_Nm.resize(2, tr.N());
-      for (int k = 0; k < tr.N(); ++k) {
-        const Eigen::Matrix<double, 16, 1> x = plan.x.col(k);
-        const Eigen::Matrix<double, 9, 1> u = plan.u.col(k);
-        for (int leg = 0; leg < 2; ++leg)
-          plan.hip_roll_torque_Nm(leg, k) =
-              frontalHipRollTorque(x.data(), u.data(), problem.params, leg).tau_Nm;
-      }
-    }
-  } catch (const std::exception& e) {
-    plan.status = PlannerStatus::SolverError;
-    plan.message = std::string("exception: ") + e.what();
-  }
-  plan.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  detail::runPlanner(
+      plan, [&] { return validate(problem); }, [&] { return infeasibility(problem); },
+      [&] {
+        const LateralSlideTranscription tr(problem);
+        detail::solvePlan(tr, warm_start, options_, plan);
+        if (plan.x.cols() == tr.N() + 1) {
+          plan.slip = tr.slip();
+          plan.slip_direction = tr.slipDirection();
+          plan.displacement_m = plan.x(fr::kObjectY, tr.N()) - plan.x(fr::kObjectY, 0);
+          plan.hip_roll_torque_Nm.resize(2, tr.N());
+          for (int k = 0; k < tr.N(); ++k) {
+            const Eigen::Matrix<double, 16, 1> x = plan.x.col(k);
+            const Eigen::Matrix<double, 9, 1> u = plan.u.col(k);
+            for (int leg = 0; leg < 2; ++leg)
+              plan.hip_roll_torque_Nm(leg, k) =
+                  frontalHipRollTorque(x.data(), u.data(), problem.params, leg).tau_Nm;
+          }
+        }
+      });
   return plan;
 }
 

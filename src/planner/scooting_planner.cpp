@@ -1,7 +1,6 @@
 // Ipopt back end of the scooting planner (see pedi/planner/scooting_planner.hpp).
 #include "pedi/planner/scooting_planner.hpp"
 
-#include <chrono>
 #include <cmath>
 #include <exception>
 
@@ -48,37 +47,25 @@ std::string ScootingPlanner::validate(const ScootingProblem& pr) {
 
 ScootingPlan ScootingPlanner::plan(const ScootingProblem& problem,
                                    const ScootingPlan* warm_start) const {
-  const auto t0 = std::chrono::steady_clock::now();
   ScootingPlan plan;
-  const std::string why = validate(problem);
-  if (!why.empty()) {
-    plan.status = PlannerStatus::InvalidInput;
-    plan.message = "invalid input: " + why;
-    return plan;
-  }
-  const ScootingLimits& L = problem.limits;
-  const std::string cannot_slide = slipStartInfeasibility(
-      problem.phases, problem.x_init[sagittal::kVel + sagittal::kObjectX] == 0.0, L.mu_wheel_object,
-      L.mu_object_ground, L.lambda_z_max,
-      problem.params.object_mass_kg * problem.params.gravity_mps2);
-  if (!cannot_slide.empty()) {
-    plan.status = PlannerStatus::Infeasible;
-    plan.message = cannot_slide;
-    return plan;
-  }
-  try {
-    const ScootingTranscription tr(problem);
-    detail::solvePlan(tr, warm_start, options_, plan);
-    if (plan.x.cols() == tr.N() + 1) {
-      plan.slip = tr.slip();
-      plan.on_object = tr.onObject();
-      plan.displacement_m = plan.x(sagittal::kObjectX, tr.N()) - plan.x(sagittal::kObjectX, 0);
-    }
-  } catch (const std::exception& e) {
-    plan.status = PlannerStatus::SolverError;
-    plan.message = std::string("exception: ") + e.what();
-  }
-  plan.solve_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  detail::runPlanner(
+      plan, [&] { return validate(problem); },
+      [&] {
+        const ScootingLimits& L = problem.limits;
+        return slipStartInfeasibility(problem.phases,
+                                      problem.x_init[sagittal::kVel + sagittal::kObjectX] == 0.0,
+                                      L.mu_wheel_object, L.mu_object_ground, L.lambda_z_max,
+                                      problem.params.object_mass_kg * problem.params.gravity_mps2);
+      },
+      [&] {
+        const ScootingTranscription tr(problem);
+        detail::solvePlan(tr, warm_start, options_, plan);
+        if (plan.x.cols() == tr.N() + 1) {
+          plan.slip = tr.slip();
+          plan.on_object = tr.onObject();
+          plan.displacement_m = plan.x(sagittal::kObjectX, tr.N()) - plan.x(sagittal::kObjectX, 0);
+        }
+      });
   return plan;
 }
 
